@@ -1,0 +1,66 @@
+//! The interpolation schemes, by the names the CLI uses.
+
+use std::fmt;
+use std::str::FromStr;
+
+/// One way of interpolating between two camera keys.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Scheme {
+    /// `matrix-lerp`: element-wise (1−s)·A + s·B.
+    MatrixLerp,
+    /// `lookat-lerp`: lerp eye, look and up, then LookAt.
+    LookAtLerp,
+    /// `trs-slerp`: lerp T, slerp R, lerp S of the polar decomposition.
+    TrsSlerp,
+    /// `alexa`: exp((1−s)·log A + s·log B).
+    Alexa,
+    /// `alexa-local`: Alexa's formula in the frame of the segment's middle pose.
+    AlexaLocal,
+    /// `screw`: dual-quaternion ScLERP of the rigid part, lerp of the stretch.
+    Screw,
+}
+
+impl Scheme {
+    /// Every scheme, in the order the CLI lists them.
+    pub const ALL: [Scheme; 6] = [
+        Scheme::MatrixLerp,
+        Scheme::LookAtLerp,
+        Scheme::TrsSlerp,
+        Scheme::Alexa,
+        Scheme::AlexaLocal,
+        Scheme::Screw,
+    ];
+
+    /// The scheme's name as the CLI and scene files spell it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scheme::MatrixLerp => "matrix-lerp",
+            Scheme::LookAtLerp => "lookat-lerp",
+            Scheme::TrsSlerp => "trs-slerp",
+            Scheme::Alexa => "alexa",
+            Scheme::AlexaLocal => "alexa-local",
+            Scheme::Screw => "screw",
+        }
+    }
+}
+
+impl fmt::Display for Scheme {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// The error of parsing a scheme name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown scheme `{0}`: expected one of matrix-lerp, lookat-lerp, trs-slerp, alexa, alexa-local, screw")]
+pub struct UnknownScheme(pub String);
+
+impl FromStr for Scheme {
+    type Err = UnknownScheme;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Scheme::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| UnknownScheme(s.to_string()))
+    }
+}
