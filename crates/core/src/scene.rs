@@ -97,3 +97,9 @@ pub struct SceneDesc {
     /// Radiance of rays that miss, linear RGB.
     pub sky: DVec3,
 }
+
+mod file;
+pub use file::{
+    load_camera, load_scene, parse_camera, parse_scene, SceneError, MAX_IMAGE_SIDE,
+    MAX_SPP, MAX_TABLE_ENTRIES,
+};

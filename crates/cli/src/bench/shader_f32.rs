@@ -1,0 +1,290 @@
+//! The shader's f32 camera arithmetic, emulated on the host.
+//!
+//! The GPU evaluates the camera in f32, relative to the camera's position at
+//! mid-shutter (the render origin): `exact` for `matrix-lerp`, `lookat-lerp` and
+//! `trs-slerp` (the schemes `shaders/camera.wgsl` implements), and the table lookups
+//! `nearest` and `linear` over f32 entries. This module repeats that arithmetic with
+//! glam's f32 types, in the same order as the WGSL, so the benchmark can measure the
+//! shader's error against the f64 reference without reading back from the GPU. The
+//! keys are converted exactly as the renderer uploads them: translations (and LookAt
+//! eye and look points) minus the origin in f64, then rounded to f32; rotations as
+//! f32 quaternions from an f64 polar decomposition.
+
+use glam::{DMat4, DQuat, DVec3, Mat3, Mat4, Vec3, Vec4};
+use shutter_core::decompose::decompose;
+use shutter_core::{CameraPath, CameraSample, Scheme};
+
+/// The schemes the shader evaluates per ray (`lookup = "exact"`).
+pub const SHADER_EXACT: [Scheme; 3] = [Scheme::MatrixLerp, Scheme::LookAtLerp, Scheme::TrsSlerp];
+
+/// A camera in render space (f32) plus the render origin (f64).
+#[derive(Clone, Copy, Debug)]
+pub struct F32Camera {
+    /// world_from_camera with its translation relative to the origin.
+    pub m: Mat4,
+    /// Vertical fov, degrees.
+    pub fov_deg: f32,
+}
+
+impl F32Camera {
+    /// Back to world space in f64: the f32 values widened, the origin added back.
+    pub fn to_world(self, origin: DVec3) -> (DMat4, f64) {
+        let mut m = self.m.as_dmat4();
+        m.w_axis = (m.w_axis.truncate() + origin).extend(1.0);
+        (m, f64::from(self.fov_deg))
+    }
+}
+
+fn relative(m: &DMat4, origin: DVec3) -> Mat4 {
+    let mut m = *m;
+    m.w_axis = (m.w_axis.truncate() - origin).extend(1.0);
+    m.as_mat4()
+}
+
+/// The render origin of a path over a shutter: the eye at mid-shutter.
+pub fn render_origin(path: &CameraPath, open: f64, close: f64) -> DVec3 {
+    path.sample(0.5 * (open + close))
+        .world_from_camera
+        .w_axis
+        .truncate()
+}
+
+/// A table of f32 entries, looked up as `camera.wgsl` does.
+#[derive(Clone, Debug)]
+pub struct F32Table {
+    entries: Vec<F32Camera>,
+}
+
+impl F32Table {
+    /// The f32 form of f64 table entries, relative to `origin`.
+    pub fn new(entries: &[CameraSample], origin: DVec3) -> F32Table {
+        F32Table {
+            entries: entries
+                .iter()
+                .map(|e| F32Camera {
+                    m: relative(&e.world_from_camera, origin),
+                    fov_deg: e.fov_deg as f32,
+                })
+                .collect(),
+        }
+    }
+
+    /// `lookup_nearest(x)`: entry ⌊x·(N−1) + ½⌋, x the warped shutter fraction.
+    pub fn nearest(&self, x: f32) -> F32Camera {
+        let n = self.entries.len();
+        let i = ((x * (n - 1) as f32 + 0.5).floor().max(0.0) as usize).min(n - 1);
+        self.entries[i]
+    }
+
+    /// `lookup_linear(x)`: mix of the two neighbouring entries.
+    pub fn linear(&self, x: f32) -> F32Camera {
+        let n = self.entries.len();
+        if n == 1 {
+            return self.entries[0];
+        }
+        let f = x * (n - 1) as f32;
+        let i0 = (f.floor().max(0.0) as usize).min(n - 2);
+        let w = f - i0 as f32;
+        let (a, b) = (self.entries[i0], self.entries[i0 + 1]);
+        F32Camera {
+            m: a.m * (1.0 - w) + b.m * w,
+            fov_deg: a.fov_deg * (1.0 - w) + b.fov_deg * w,
+        }
+    }
+}
+
+/// One key as the shader holds it.
+#[derive(Clone, Copy, Debug)]
+struct F32Key {
+    time: f32,
+    fov_deg: f32,
+    /// matrix-lerp: the matrix; lookat-lerp: columns eye, look, up; trs-slerp: S in
+    /// the 3×3 part and T in the fourth column.
+    m: Mat4,
+    /// trs-slerp: R as a quaternion (x, y, z, w).
+    rotation: Vec4,
+}
+
+/// The shader's `exact` evaluation of one path.
+#[derive(Clone, Debug)]
+pub struct F32Exact {
+    scheme: Scheme,
+    keys: Vec<F32Key>,
+}
+
+impl F32Exact {
+    /// The shader's keys for `path`, relative to `origin`, times relative to `open`.
+    /// `None` for a scheme the shader does not evaluate.
+    pub fn new(path: &CameraPath, open: f64, origin: DVec3) -> Option<F32Exact> {
+        let scheme = path.scheme();
+        if !SHADER_EXACT.contains(&scheme) {
+            return None;
+        }
+        let mut previous: Option<DQuat> = None;
+        let keys = path
+            .keys()
+            .iter()
+            .zip(path.key_matrices())
+            .enumerate()
+            .map(|(i, (key, m))| {
+                let mut k = F32Key {
+                    time: (key.time - open) as f32,
+                    fov_deg: key.fov_deg as f32,
+                    m: Mat4::IDENTITY,
+                    rotation: Vec4::W,
+                };
+                match scheme {
+                    Scheme::LookAtLerp => {
+                        // The key's own LookAt (its look point), as shutter-core lerps it.
+                        let l = path.key_lookats()[i];
+                        k.m = Mat4::from_cols(
+                            (l.eye - origin).as_vec3().extend(0.0),
+                            (l.look - origin).as_vec3().extend(0.0),
+                            l.up.as_vec3().extend(0.0),
+                            Vec4::W,
+                        );
+                    }
+                    Scheme::TrsSlerp => {
+                        // shutter-core's polar decomposition; the path accepted the key, so
+                        // it has one.
+                        let trs = decompose(m).ok()?;
+                        let mut r = trs.rotation;
+                        if let Some(p) = previous {
+                            if p.dot(r) < 0.0 {
+                                r = -r;
+                            }
+                        }
+                        previous = Some(r);
+                        let st = trs.stretch;
+                        k.m = Mat4::from_cols(
+                            st.x_axis.as_vec3().extend(0.0),
+                            st.y_axis.as_vec3().extend(0.0),
+                            st.z_axis.as_vec3().extend(0.0),
+                            (trs.translation - origin).as_vec3().extend(1.0),
+                        );
+                        k.rotation = Vec4::from_array(r.as_quat().to_array());
+                    }
+                    _ => k.m = relative(m, origin),
+                }
+                Some(k)
+            })
+            .collect::<Option<Vec<_>>>()?;
+        Some(F32Exact { scheme, keys })
+    }
+
+    fn segment(&self, t: f32) -> (usize, f32) {
+        let n = self.keys.len();
+        if n == 1 || t <= self.keys[0].time {
+            return (0, 0.0);
+        }
+        if t >= self.keys[n - 1].time {
+            return (n - 2, 1.0);
+        }
+        let mut i = 0;
+        while i + 2 < n && self.keys[i + 1].time <= t {
+            i += 1;
+        }
+        let (t0, t1) = (self.keys[i].time, self.keys[i + 1].time);
+        (i, (t - t0) / (t1 - t0))
+    }
+
+    fn key_pose(&self, a: &F32Key) -> F32Camera {
+        let m = match self.scheme {
+            Scheme::LookAtLerp => look_at(
+                a.m.x_axis.truncate(),
+                a.m.y_axis.truncate(),
+                a.m.z_axis.truncate(),
+            ),
+            Scheme::TrsSlerp => trs(
+                quat_to_mat3(a.rotation) * Mat3::from_mat4(a.m),
+                a.m.w_axis.truncate(),
+            ),
+            _ => a.m,
+        };
+        F32Camera {
+            m,
+            fov_deg: a.fov_deg,
+        }
+    }
+
+    /// `camera_exact(t)`, t in key time relative to the shutter's opening.
+    pub fn eval(&self, t: f32) -> F32Camera {
+        let (i, s) = self.segment(t);
+        let a = &self.keys[i];
+        if self.keys.len() == 1 {
+            return self.key_pose(a);
+        }
+        let b = &self.keys[i + 1];
+        let fov_deg = a.fov_deg * (1.0 - s) + b.fov_deg * s;
+        let lerp3 = |x: Vec4, y: Vec4| x.truncate() * (1.0 - s) + y.truncate() * s;
+        let m = match self.scheme {
+            Scheme::LookAtLerp => look_at(
+                lerp3(a.m.x_axis, b.m.x_axis),
+                lerp3(a.m.y_axis, b.m.y_axis),
+                lerp3(a.m.z_axis, b.m.z_axis),
+            ),
+            Scheme::TrsSlerp => {
+                let t = lerp3(a.m.w_axis, b.m.w_axis);
+                let r = quat_to_mat3(slerp(s, a.rotation, b.rotation));
+                let st = Mat3::from_mat4(a.m) * (1.0 - s) + Mat3::from_mat4(b.m) * s;
+                trs(r * st, t)
+            }
+            _ => a.m * (1.0 - s) + b.m * s,
+        };
+        F32Camera { m, fov_deg }
+    }
+}
+
+fn trs(rs: Mat3, t: Vec3) -> Mat4 {
+    Mat4::from_cols(
+        rs.x_axis.extend(0.0),
+        rs.y_axis.extend(0.0),
+        rs.z_axis.extend(0.0),
+        t.extend(1.0),
+    )
+}
+
+fn look_at(eye: Vec3, look: Vec3, up: Vec3) -> Mat4 {
+    let d = (look - eye).normalize();
+    let r = d.cross(up).normalize();
+    let u = r.cross(d);
+    Mat4::from_cols(
+        r.extend(0.0),
+        u.extend(0.0),
+        (-d).extend(0.0),
+        eye.extend(1.0),
+    )
+}
+
+fn sin_x_over_x(x: f32) -> f32 {
+    if 1.0 + x * x == 1.0 {
+        1.0
+    } else {
+        x.sin() / x
+    }
+}
+
+/// pbrt-v4's Slerp: θ from 2·asin(|q₁ − q₀| / 2), sin(x)/x weights.
+fn slerp(s: f32, q0: Vec4, q1: Vec4) -> Vec4 {
+    let theta = if q0.dot(q1) < 0.0 {
+        std::f32::consts::PI - 2.0 * ((q0 + q1).length() / 2.0).clamp(-1.0, 1.0).asin()
+    } else {
+        2.0 * ((q1 - q0).length() / 2.0).clamp(-1.0, 1.0).asin()
+    };
+    let sto = sin_x_over_x(theta);
+    let q = q0 * (1.0 - s) * sin_x_over_x((1.0 - s) * theta) / sto
+        + q1 * s * sin_x_over_x(s * theta) / sto;
+    q.normalize()
+}
+
+fn quat_to_mat3(q: Vec4) -> Mat3 {
+    let (x2, y2, z2) = (q.x + q.x, q.y + q.y, q.z + q.z);
+    let (xx, xy, xz) = (q.x * x2, q.x * y2, q.x * z2);
+    let (yy, yz, zz) = (q.y * y2, q.y * z2, q.z * z2);
+    let (wx, wy, wz) = (q.w * x2, q.w * y2, q.w * z2);
+    Mat3::from_cols(
+        Vec3::new(1.0 - (yy + zz), xy + wz, xz - wy),
+        Vec3::new(xy - wz, 1.0 - (xx + zz), yz + wx),
+        Vec3::new(xz + wy, yz - wx, 1.0 - (xx + yy)),
+    )
+}

@@ -1,0 +1,381 @@
+//! The subcommands: argument handling and messages; the work is in the libraries.
+
+use std::io::IsTerminal;
+use std::path::Path;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use shutter_core::scene::{load_camera, load_scene, SceneDesc, TableSize};
+use shutter_core::{CameraPath, Scheme};
+use shutter_render::{
+    render_cpu, write_image, FrameCamera, Gpu, GpuRenderer, Image, RenderError, RenderSettings,
+    Scene,
+};
+
+use crate::args::{Cli, Command, CompareArgs, Overrides, PathArgs, RenderArgs};
+use crate::{bad, grid};
+
+/// Run one command.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Render(a) => render(a),
+        Command::Compare(a) => compare(a),
+        Command::Path(a) => path(a),
+        Command::Info => info(),
+        Command::Bench(a) => crate::bench::run(a),
+    }
+}
+
+/// True for renderer errors caused by the user's input (exit code 2).
+fn is_bad_input(e: &RenderError) -> bool {
+    match e {
+        RenderError::Mesh { .. }
+        | RenderError::Scene(_)
+        | RenderError::Output { .. }
+        | RenderError::Camera(_)
+        | RenderError::ExactUnsupported { .. }
+        | RenderError::Settings(_) => true,
+        RenderError::NoAdapter(_) | RenderError::Gpu(_) => false,
+    }
+}
+
+/// A renderer error, marked as bad input where it is the input's fault.
+fn render_error(e: RenderError) -> anyhow::Error {
+    if is_bad_input(&e) {
+        bad(e)
+    } else {
+        anyhow::Error::new(e)
+    }
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32)> {
+    let parse = || -> Option<(u32, u32)> {
+        let (w, h) = s.split_once(['x', 'X'])?;
+        Some((w.trim().parse().ok()?, h.trim().parse().ok()?))
+    };
+    let max = shutter_core::scene::MAX_IMAGE_SIDE;
+    match parse() {
+        Some((w, h)) if (1..=max).contains(&w) && (1..=max).contains(&h) => Ok((w, h)),
+        _ => Err(bad(anyhow::anyhow!(
+            "--size `{s}`: expected WxH with each side in 1..={max}, e.g. 640x480"
+        ))),
+    }
+}
+
+/// Apply command-line overrides to a scene.
+fn apply_overrides(scene: &mut SceneDesc, scheme: Option<Scheme>, o: &Overrides) -> Result<()> {
+    if let Some(s) = scheme {
+        scene.camera.path = with_scheme(&scene.camera.path, s)?;
+    }
+    if let Some(spp) = o.spp {
+        if !(1..=shutter_core::scene::MAX_SPP).contains(&spp) {
+            return Err(bad(anyhow::anyhow!(
+                "--spp {spp}: expected 1..={}",
+                shutter_core::scene::MAX_SPP
+            )));
+        }
+        scene.image.spp = spp;
+    }
+    if let Some(t) = &o.table {
+        scene.camera.table = match t.as_str() {
+            "auto" => TableSize::Auto,
+            n => match n.parse::<usize>() {
+                Ok(n) if (1..=shutter_core::scene::MAX_TABLE_ENTRIES).contains(&n) => {
+                    TableSize::Fixed(n)
+                }
+                _ => {
+                    return Err(bad(anyhow::anyhow!(
+                        "--table `{t}`: expected `auto` or a number of entries in 1..={}",
+                        shutter_core::scene::MAX_TABLE_ENTRIES
+                    )))
+                }
+            },
+        };
+    }
+    if let Some(l) = o.lookup {
+        scene.camera.lookup = l;
+    }
+    if let Some(s) = &o.size {
+        let (w, h) = parse_size(s)?;
+        scene.image.width = w;
+        scene.image.height = h;
+    }
+    Ok(())
+}
+
+fn with_scheme(path: &CameraPath, scheme: Scheme) -> Result<CameraPath> {
+    CameraPath::new(scheme, path.keys().to_vec())
+        .map_err(|e| bad(anyhow::anyhow!("the camera path cannot use {scheme}: {e}")))
+}
+
+/// Check the output path before any work, so a bad one costs nothing.
+fn check_output(out: &Path, allowed: &[&str]) -> Result<()> {
+    let ext = out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    match ext {
+        Some(e) if allowed.contains(&e.as_str()) => {}
+        _ => {
+            return Err(bad(anyhow::anyhow!(
+                "{}: unknown output format: expected a file name ending in {}",
+                out.display(),
+                allowed
+                    .iter()
+                    .map(|a| format!(".{a}"))
+                    .collect::<Vec<_>>()
+                    .join(" or ")
+            )))
+        }
+    }
+    let dir = match out.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    if !dir.is_dir() {
+        return Err(bad(anyhow::anyhow!(
+            "{}: the output folder {} does not exist",
+            out.display(),
+            dir.display()
+        )));
+    }
+    Ok(())
+}
+
+/// The device a render runs on.
+enum Device {
+    Gpu(Gpu, GpuRenderer),
+    Cpu,
+}
+
+impl Device {
+    fn open(force_cpu: bool) -> Result<Device> {
+        if force_cpu {
+            return Ok(Device::Cpu);
+        }
+        match Gpu::new() {
+            Ok(gpu) => {
+                let r = GpuRenderer::new(&gpu.device).map_err(render_error)?;
+                Ok(Device::Gpu(gpu, r))
+            }
+            Err(RenderError::NoAdapter(msg)) => {
+                eprintln!(
+                    "notice: no Vulkan adapter ({msg}); rendering on the CPU reference tracer instead. \
+                     For lavapipe on Debian or Ubuntu: apt-get install mesa-vulkan-drivers"
+                );
+                Ok(Device::Cpu)
+            }
+            Err(e) => Err(render_error(e)),
+        }
+    }
+
+    fn name(&self) -> String {
+        match self {
+            Device::Gpu(g, _) => format!("{} ({:?})", g.adapter_info.name, g.adapter_info.backend),
+            Device::Cpu => format!(
+                "CPU reference tracer, {} threads",
+                std::thread::available_parallelism().map_or(1, |n| n.get())
+            ),
+        }
+    }
+
+    fn render(
+        &self,
+        scene: &Scene,
+        camera: &FrameCamera,
+        settings: &RenderSettings,
+        label: &str,
+    ) -> Result<Image> {
+        let bar = progress_bar(label, u64::from(settings.spp));
+        let mut progress = |done: u64, total: u64| {
+            bar.set_length(total);
+            bar.set_position(done);
+        };
+        let image = match self {
+            Device::Gpu(g, r) => {
+                r.render(&g.device, &g.queue, scene, camera, settings, &mut progress)
+            }
+            Device::Cpu => render_cpu(scene, camera, settings, &mut progress),
+        }
+        .map_err(render_error)?;
+        bar.finish_and_clear();
+        Ok(image)
+    }
+}
+
+fn progress_bar(label: &str, len: u64) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(len);
+    bar.set_style(
+        ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% {elapsed_precise} eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar.set_message(label.to_string());
+    bar
+}
+
+fn settings_of(scene: &SceneDesc) -> RenderSettings {
+    RenderSettings {
+        width: scene.image.width,
+        height: scene.image.height,
+        spp: scene.image.spp,
+        seed: scene.image.seed,
+    }
+}
+
+fn describe_table(camera: &FrameCamera, lookup: shutter_core::Lookup) -> String {
+    match (lookup, camera.error_bound_px()) {
+        (shutter_core::Lookup::Exact, _) => "camera exact (evaluated per ray)".to_string(),
+        (_, Some(b)) => format!(
+            "camera table {} entries ({lookup}), error bound {b:.3e} px",
+            camera.table_len()
+        ),
+        (_, None) => format!("camera table {} entries ({lookup})", camera.table_len()),
+    }
+}
+
+fn load(scene: &Path) -> Result<SceneDesc> {
+    load_scene(scene).map_err(bad)
+}
+
+fn render(a: RenderArgs) -> Result<()> {
+    check_output(&a.output, &["png", "exr"])?;
+    let mut desc = load(&a.scene)?;
+    apply_overrides(&mut desc, a.scheme, &a.overrides)?;
+    let scene = Scene::load(&desc).map_err(render_error)?;
+    let settings = settings_of(&desc);
+    let camera =
+        FrameCamera::new(&desc.camera, settings.width, settings.height).map_err(render_error)?;
+    let device = Device::open(a.overrides.cpu)?;
+    let start = Instant::now();
+    let image = device.render(&scene, &camera, &settings, "render")?;
+    let seconds = start.elapsed().as_secs_f64();
+    write_image(&image, &a.output).map_err(render_error)?;
+    let rays = f64::from(settings.width) * f64::from(settings.height) * f64::from(settings.spp);
+    eprintln!(
+        "wrote {} ({}x{}, {} spp, {}) in {seconds:.2} s, {:.2} M camera rays/s on {}; {}",
+        a.output.display(),
+        settings.width,
+        settings.height,
+        settings.spp,
+        desc.camera.path.scheme(),
+        rays / seconds / 1e6,
+        device.name(),
+        describe_table(&camera, desc.camera.lookup),
+    );
+    Ok(())
+}
+
+fn compare(a: CompareArgs) -> Result<()> {
+    check_output(&a.output, &["png"])?;
+    let mut desc = load(&a.scene)?;
+    apply_overrides(&mut desc, None, &a.overrides)?;
+    let scene = Scene::load(&desc).map_err(render_error)?;
+    let settings = settings_of(&desc);
+    let device = Device::open(a.overrides.cpu)?;
+    let start = Instant::now();
+    let mut tiles = Vec::new();
+    for scheme in Scheme::ALL {
+        let tile = match with_scheme(&desc.camera.path, scheme) {
+            Err(e) => grid::Tile::Refused(format!("{e:#}")),
+            Ok(path) => {
+                let mut camera_desc = desc.camera.clone();
+                camera_desc.path = path;
+                match FrameCamera::new(&camera_desc, settings.width, settings.height) {
+                    Err(e) if is_bad_input(&e) => grid::Tile::Refused(e.to_string()),
+                    Err(e) => return Err(e.into()),
+                    Ok(camera) => grid::Tile::Image(device.render(
+                        &scene,
+                        &camera,
+                        &settings,
+                        scheme.name(),
+                    )?),
+                }
+            }
+        };
+        tiles.push((scheme, tile));
+    }
+    let picture = grid::compose(&tiles, Scheme::TrsSlerp)?;
+    grid::write_png_atomic(&picture, &a.output)?;
+    eprintln!(
+        "wrote {} ({} schemes at {}x{}, {} spp) in {:.2} s on {}",
+        a.output.display(),
+        tiles.len(),
+        settings.width,
+        settings.height,
+        settings.spp,
+        start.elapsed().as_secs_f64(),
+        device.name()
+    );
+    Ok(())
+}
+
+fn path(a: PathArgs) -> Result<()> {
+    let camera = load_camera(&a.scene).map_err(bad)?;
+    let path = match a.scheme {
+        Some(s) => with_scheme(&camera.path, s)?,
+        None => camera.path,
+    };
+    let times = match a.times {
+        Some(t) => {
+            if let Some(bad_t) = t.iter().find(|t| !t.is_finite()) {
+                return Err(bad(anyhow::anyhow!(
+                    "--times: {bad_t} is not a finite time"
+                )));
+            }
+            t
+        }
+        None => {
+            let k: Vec<f64> = path.keys().iter().map(|k| k.time).collect();
+            let mut t = vec![k[0]];
+            for w in k.windows(2) {
+                t.push(0.5 * (w[0] + w[1]));
+                t.push(w[1]);
+            }
+            t
+        }
+    };
+    let samples: Vec<_> = times.iter().map(|&t| (t, path.sample(t))).collect();
+    if a.json {
+        let json = serde_json::json!({
+            "scheme": path.scheme().name(),
+            "samples": samples.iter().map(|(t, s)| {
+                let m = s.world_from_camera;
+                let rows: Vec<[f64; 4]> = (0..4).map(|r| m.row(r).to_array()).collect();
+                serde_json::json!({ "time": t, "fov": s.fov_deg, "camera_to_world": rows })
+            }).collect::<Vec<_>>(),
+        });
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&json).context("printing JSON")?
+        );
+    } else {
+        println!("scheme {}", path.scheme());
+        for (t, s) in &samples {
+            let m = s.world_from_camera;
+            println!("t = {t}  fov = {}", s.fov_deg);
+            for r in 0..4 {
+                let row = m.row(r);
+                println!(
+                    "  [{:>14.9} {:>14.9} {:>14.9} {:>14.9}]",
+                    row.x, row.y, row.z, row.w
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+fn info() -> Result<()> {
+    match Gpu::new() {
+        Ok(gpu) => {
+            println!("{}", gpu.describe());
+            Ok(())
+        }
+        Err(e) => Err(anyhow::Error::new(e)),
+    }
+}

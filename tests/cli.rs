@@ -1,0 +1,405 @@
+//! End-to-end tests of the `shutter` binary: every command, and every bad input of
+//! issue 4, with the exit code and the message that names the problem.
+//!
+//! The binary is built by `cargo test --workspace` (crates/cli has an integration test,
+//! so cargo builds `target/<profile>/shutter` before running tests).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// target/<profile>/shutter, next to this test's own `deps/` folder.
+fn binary() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let dir = exe.parent().unwrap().parent().unwrap();
+    let bin = dir.join(format!("shutter{}", std::env::consts::EXE_SUFFIX));
+    assert!(
+        bin.exists(),
+        "{} is missing: run the tests with `cargo test --workspace` (scripts/test), which builds it",
+        bin.display()
+    );
+    bin
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(binary())
+        .args(args)
+        .current_dir(root())
+        .output()
+        .unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// A fresh folder for one test's files.
+fn scratch(name: &str) -> PathBuf {
+    let d = root()
+        .join("target")
+        .join("test-output")
+        .join("cli")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn assert_bad_input(o: &Output, needles: &[&str]) {
+    let err = stderr(o);
+    assert_eq!(o.status.code(), Some(2), "exit code; stderr:\n{err}");
+    for n in needles {
+        assert!(err.contains(n), "stderr lacks `{n}`:\n{err}");
+    }
+    assert!(!err.contains("panicked"), "panic:\n{err}");
+    assert_eq!(err.trim().lines().count(), 1, "one message:\n{err}");
+}
+
+const CAMERA: &str = r#"
+[camera]
+scheme = "trs-slerp"
+
+[[camera.keys]]
+time = 0.0
+eye = [1.0, 1.0, 8.0]
+look = [0.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov = 45.0
+
+[[camera.keys]]
+time = 1.0
+eye = [5.0, 1.0, 8.0]
+look = [0.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov = 45.0
+"#;
+
+const TRIANGLE_OBJ: &str = "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n";
+
+/// A small scene in `dir`: one triangle mesh in front of the lab's shift camera.
+fn small_scene(dir: &Path, extra: &str) -> PathBuf {
+    std::fs::write(dir.join("tri.obj"), TRIANGLE_OBJ).unwrap();
+    let text = format!(
+        "[image]\nwidth = 24\nheight = 16\nspp = 2\n{CAMERA}\n[[mesh]]\npath = \"tri.obj\"\nalbedo = [0.8, 0.8, 0.8]\n\n[sky]\nradiance = [0.2, 0.3, 0.4]\n{extra}"
+    );
+    let p = dir.join("scene.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+#[test]
+fn render_writes_png_of_the_asked_size() {
+    let d = scratch("render_png");
+    let scene = small_scene(&d, "");
+    let out = d.join("out.png");
+    let o = run(&[
+        "render",
+        s(&scene),
+        "-o",
+        s(&out),
+        "--size",
+        "20x10",
+        "--spp",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(&out).unwrap();
+    assert_eq!((img.width(), img.height()), (20, 10));
+    let err = stderr(&o);
+    assert!(err.contains("rays/s") && err.contains("entries"), "{err}");
+}
+
+#[test]
+fn render_on_cpu_and_to_exr() {
+    let d = scratch("render_exr");
+    let scene = small_scene(&d, "");
+    let out = d.join("out.exr");
+    let o = run(&["render", s(&scene), "-o", s(&out), "--cpu"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("CPU"), "{}", stderr(&o));
+    let bytes = std::fs::read(&out).unwrap();
+    assert_eq!(
+        &bytes[..4],
+        &[0x76, 0x2f, 0x31, 0x01],
+        "OpenEXR magic number"
+    );
+}
+
+#[test]
+fn every_shipped_scene_parses_and_its_path_evaluates() {
+    let dir = root().join("assets").join("scenes");
+    let mut n = 0;
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "toml") {
+            let o = run(&["path", s(&p), "--json"]);
+            assert!(o.status.success(), "{}: {}", p.display(), stderr(&o));
+            n += 1;
+        }
+    }
+    assert!(n >= 7, "found {n} scenes");
+}
+
+#[test]
+fn path_json_has_rows_at_full_precision() {
+    let d = scratch("path_json");
+    let p = d.join("cam.toml");
+    std::fs::write(&p, CAMERA.replace("trs-slerp", "lookat-lerp")).unwrap();
+    let o = run(&["path", s(&p), "--times", "0,0.25,0.5,1.5", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["scheme"], "lookat-lerp");
+    let samples = v["samples"].as_array().unwrap();
+    assert_eq!(samples.len(), 4);
+    // lookat-lerp moves the eye on the straight line (1,1,8) → (5,1,8): the translation
+    // column of row-major camera_to_world is the last entry of each row.
+    for (sample, want_x) in samples.iter().zip([1.0, 2.0, 3.0, 5.0]) {
+        let m = &sample["camera_to_world"];
+        assert_eq!(m[0][3].as_f64().unwrap(), want_x, "{sample}");
+        assert_eq!(m[1][3].as_f64().unwrap(), 1.0);
+        assert_eq!(m[2][3].as_f64().unwrap(), 8.0);
+        assert_eq!(m[3], serde_json::json!([0.0, 0.0, 0.0, 1.0]));
+        assert_eq!(sample["fov"].as_f64().unwrap(), 45.0);
+    }
+    // The view direction at t = 0.5 is −(third column) = normalize((0,0,0) − (3,1,8)).
+    let m = &samples[2]["camera_to_world"];
+    let back = [
+        m[0][2].as_f64().unwrap(),
+        m[1][2].as_f64().unwrap(),
+        m[2][2].as_f64().unwrap(),
+    ];
+    let len = (9.0f64 + 1.0 + 64.0).sqrt();
+    for (b, e) in back.iter().zip([3.0, 1.0, 8.0]) {
+        assert!((b - e / len).abs() < 1e-15, "{back:?}");
+    }
+}
+
+#[test]
+fn path_scheme_override_and_table_output() {
+    let d = scratch("path_table");
+    let p = d.join("cam.toml");
+    std::fs::write(&p, CAMERA).unwrap();
+    let o = run(&["path", s(&p), "--scheme", "matrix-lerp"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.starts_with("scheme matrix-lerp"), "{text}");
+    assert_eq!(
+        text.matches("t = ").count(),
+        3,
+        "keys and midpoint:\n{text}"
+    );
+}
+
+#[test]
+fn compare_writes_a_grid_with_every_scheme() {
+    let d = scratch("compare");
+    let scene = small_scene(&d, "");
+    let out = d.join("grid.png");
+    let o = run(&["compare", s(&scene), "-o", s(&out), "--spp", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(&out).unwrap();
+    assert!(
+        img.width() > 6 * 24 && img.height() > 2 * 16,
+        "{}x{}",
+        img.width(),
+        img.height()
+    );
+}
+
+#[test]
+fn info_names_the_adapter() {
+    let o = run(&["info"]);
+    assert!(o.status.success(), "no Vulkan adapter? {}", stderr(&o));
+    assert!(!o.stdout.is_empty());
+}
+
+#[test]
+fn missing_and_unreadable_scene() {
+    assert_bad_input(
+        &run(&["render", "no/such/scene.toml"]),
+        &["no/such/scene.toml"],
+    );
+    let d = scratch("unreadable");
+    // A folder where a file is expected cannot be read as a scene (permission bits do not
+    // stop root, who runs CI).
+    assert_bad_input(
+        &run(&["render", s(&d), "-o", s(&d.join("x.png"))]),
+        &["cannot read"],
+    );
+    assert_bad_input(
+        &run(&["path", "no/such/scene.toml"]),
+        &["no/such/scene.toml"],
+    );
+}
+
+#[test]
+fn malformed_toml_names_file_and_line() {
+    let d = scratch("malformed");
+    let p = d.join("bad.toml");
+    std::fs::write(&p, "[image]\nwidth = 64\nheight = = 3\n").unwrap();
+    assert_bad_input(
+        &run(&["render", s(&p), "-o", s(&d.join("o.png"))]),
+        &["bad.toml:3:"],
+    );
+}
+
+#[test]
+fn key_with_both_forms_or_neither() {
+    let d = scratch("forms");
+    let both = CAMERA.replacen(
+        "fov = 45.0",
+        "fov = 45.0\ncamera_to_world = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]",
+        1,
+    );
+    let p = d.join("both.toml");
+    std::fs::write(&p, &both).unwrap();
+    assert_bad_input(&run(&["path", s(&p)]), &["both.toml:", "both forms"]);
+    let neither = CAMERA.replacen(
+        "eye = [1.0, 1.0, 8.0]\nlook = [0.0, 0.0, 0.0]\nup = [0.0, 1.0, 0.0]\n",
+        "",
+        1,
+    );
+    let p = d.join("neither.toml");
+    std::fs::write(&p, &neither).unwrap();
+    assert_bad_input(&run(&["path", s(&p)]), &["neither.toml:", "no pose"]);
+}
+
+#[test]
+fn keys_out_of_order_or_at_one_time() {
+    let d = scratch("order");
+    for (name, t) in [("order.toml", "time = -1.0"), ("same.toml", "time = 0.0")] {
+        let p = d.join(name);
+        let text = CAMERA.replace("time = 1.0", t);
+        let line = text.lines().position(|l| l.starts_with("time")).unwrap();
+        let line = line + 1 + text.lines().skip(line + 1).position(|l| l == t).unwrap() + 1;
+        std::fs::write(&p, &text).unwrap();
+        assert_bad_input(
+            &run(&["path", s(&p)]),
+            &[&format!("{name}:{line}:8:"), "strictly increase"],
+        );
+    }
+}
+
+#[test]
+fn up_parallel_to_view() {
+    let d = scratch("parallel");
+    let p = d.join("up.toml");
+    std::fs::write(
+        &p,
+        CAMERA.replacen("up = [0.0, 1.0, 0.0]", "up = [-1.0, -1.0, -8.0]", 1),
+    )
+    .unwrap();
+    assert_bad_input(&run(&["path", s(&p)]), &["up.toml:", "parallel"]);
+}
+
+#[test]
+fn alexa_on_a_180_degree_key_is_bad_input() {
+    let d = scratch("alexa180");
+    let p = d.join("z.toml");
+    // Looking down world +z: the rotation part is 180° about y.
+    std::fs::write(
+        &p,
+        CAMERA
+            .replace("eye = [1.0, 1.0, 8.0]", "eye = [0.0, 0.0, -8.0]")
+            .replace("eye = [5.0, 1.0, 8.0]", "eye = [1.0, 0.0, -8.0]"),
+    )
+    .unwrap();
+    assert_bad_input(&run(&["path", s(&p), "--scheme", "alexa"]), &["alexa"]);
+    let o = run(&["path", s(&p), "--scheme", "alexa-local"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn bad_sizes() {
+    let d = scratch("sizes");
+    let scene = small_scene(&d, "");
+    let out = d.join("o.png");
+    for size in ["0x10", "-3x10", "100000x10", "12"] {
+        assert_bad_input(
+            &run(&["render", s(&scene), "-o", s(&out), "--size", size]),
+            &["--size"],
+        );
+    }
+    for (from, to) in [
+        ("width = 24", "width = 0"),
+        ("height = 16", "height = -5"),
+        ("width = 24", "width = 9999999"),
+    ] {
+        let text = std::fs::read_to_string(&scene).unwrap().replace(from, to);
+        let p = d.join("sized.toml");
+        std::fs::write(&p, text).unwrap();
+        assert_bad_input(
+            &run(&["render", s(&p), "-o", s(&out)]),
+            &["sized.toml:", "image."],
+        );
+    }
+    assert!(!out.exists());
+}
+
+#[test]
+fn obj_with_no_faces_or_nan_vertices() {
+    let d = scratch("obj");
+    let scene = small_scene(&d, "");
+    let out = d.join("o.png");
+    std::fs::write(d.join("tri.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\n").unwrap();
+    assert_bad_input(&run(&["render", s(&scene), "-o", s(&out)]), &["tri.obj"]);
+    std::fs::write(d.join("tri.obj"), "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    assert_bad_input(&run(&["render", s(&scene), "-o", s(&out)]), &["tri.obj"]);
+    std::fs::remove_file(d.join("tri.obj")).unwrap();
+    assert_bad_input(&run(&["render", s(&scene), "-o", s(&out)]), &["tri.obj"]);
+    assert!(!out.exists());
+}
+
+#[test]
+fn output_folder_missing_or_format_unknown() {
+    let d = scratch("outdir");
+    let scene = small_scene(&d, "");
+    assert_bad_input(
+        &run(&["render", s(&scene), "-o", s(&d.join("nope").join("o.png"))]),
+        &["does not exist"],
+    );
+    assert_bad_input(
+        &run(&["render", s(&scene), "-o", s(&d.join("o.jpg"))]),
+        &[".png or .exr"],
+    );
+}
+
+#[test]
+fn failed_render_leaves_existing_output_intact() {
+    let d = scratch("intact");
+    let scene = small_scene(&d, "");
+    let out = d.join("keep.png");
+    std::fs::write(&out, b"precious").unwrap();
+    std::fs::write(d.join("tri.obj"), "v 0 0 0\n").unwrap();
+    let o = run(&["render", s(&scene), "-o", s(&out)]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert_eq!(std::fs::read(&out).unwrap(), b"precious");
+    let leftovers: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains("tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
+#[test]
+fn bad_arguments() {
+    let d = scratch("args");
+    let scene = small_scene(&d, "");
+    let o = run(&["render", s(&scene), "--scheme", "slurp"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("slurp"));
+    let o = run(&["render", s(&scene), "--lookup", "sideways"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_bad_input(&run(&["render", s(&scene), "--table", "0"]), &["--table"]);
+    assert_bad_input(&run(&["render", s(&scene), "--spp", "0"]), &["--spp"]);
+    let o = run(&["path", s(&scene), "--times", "0,abc"]);
+    assert_eq!(o.status.code(), Some(2));
+}
