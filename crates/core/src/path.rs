@@ -2,6 +2,10 @@
 
 use glam::DMat4;
 
+use crate::decompose::{check_linear, decompose, Trs};
+use crate::linalg::{is_affine, linear};
+use crate::matrix_log::log;
+use crate::scheme::{Alexa, AlexaLocal, LookAtLerp, MatrixLerp, Screw, TrsSlerp};
 use crate::{LookAt, PathError, Scheme};
 
 /// A key's pose: LookAt form or a camera-to-world matrix.
@@ -9,7 +13,7 @@ use crate::{LookAt, PathError, Scheme};
 pub enum Pose {
     /// eye, look, up.
     LookAt(LookAt),
-    /// world_from_camera.
+    /// world_from_camera (affine: bottom row exactly (0, 0, 0, 1)).
     Matrix(DMat4),
 }
 
@@ -20,7 +24,7 @@ pub struct Key {
     pub time: f64,
     /// The pose at that time.
     pub pose: Pose,
-    /// Vertical field of view, degrees.
+    /// Vertical field of view, degrees, in (0, 180).
     pub fov_deg: f64,
 }
 
@@ -33,74 +37,286 @@ pub struct CameraSample {
     pub fov_deg: f64,
 }
 
-/// A validated camera path (skeleton: matrix-lerp only until the schemes land).
+/// One segment's interpolator.
+#[derive(Clone, Debug)]
+enum Interp {
+    MatrixLerp(MatrixLerp),
+    LookAtLerp(LookAtLerp),
+    TrsSlerp(TrsSlerp),
+    Alexa(Alexa),
+    AlexaLocal(AlexaLocal),
+    Screw(Screw),
+}
+
+#[derive(Clone, Debug)]
+struct Segment {
+    interp: Interp,
+    /// Both ends the same matrix and fov: the segment returns that key exactly.
+    constant: bool,
+}
+
+impl Interp {
+    fn eval(&self, s: f64) -> DMat4 {
+        match self {
+            Interp::MatrixLerp(x) => x.eval(s),
+            Interp::LookAtLerp(x) => x.eval(s),
+            Interp::TrsSlerp(x) => x.eval(s),
+            Interp::Alexa(x) => x.eval(s),
+            Interp::AlexaLocal(x) => x.eval(s),
+            Interp::Screw(x) => x.eval(s),
+        }
+    }
+}
+
+/// A validated camera path: evaluation is infallible and never NaN.
+///
+/// Within [tᵢ, tᵢ₊₁] the local parameter is s = (t − tᵢ)/(tᵢ₊₁ − tᵢ); before t₀ and
+/// after the last key the path holds the end key; fov is lerped in s. At a key time the
+/// path returns that key's matrix exactly (for `lookat-lerp`: the LookAt matrix of the
+/// key's LookAt form, which for a matrix key drops scale and shear). A segment between
+/// identical keys returns that key exactly for every s.
 #[derive(Clone, Debug)]
 pub struct CameraPath {
     scheme: Scheme,
     keys: Vec<Key>,
     matrices: Vec<DMat4>,
+    /// What the path returns at each key time.
+    at_keys: Vec<DMat4>,
+    lookats: Vec<LookAt>,
+    segments: Vec<Segment>,
+}
+
+fn key_matrix(k: &Key, scheme: Scheme) -> Result<DMat4, PathError> {
+    if !k.time.is_finite() {
+        return Err(PathError::NonFinite { what: "key time" });
+    }
+    if !k.fov_deg.is_finite() {
+        return Err(PathError::NonFinite { what: "fov" });
+    }
+    if !(k.fov_deg > 0.0 && k.fov_deg < 180.0) {
+        return Err(PathError::FovOutOfRange { fov_deg: k.fov_deg });
+    }
+    let m = match k.pose {
+        Pose::LookAt(l) => l.world_from_camera()?,
+        Pose::Matrix(m) => {
+            if !m.is_finite() {
+                return Err(PathError::NonFinite { what: "key matrix" });
+            }
+            if !is_affine(&m) {
+                return Err(PathError::NotAffine {
+                    row: m.row(3).to_array(),
+                });
+            }
+            m
+        }
+    };
+    check_linear(&linear(&m), scheme.is_rotation_based())?;
+    Ok(m)
 }
 
 impl CameraPath {
-    /// Validate keys and build the path.
+    /// Validate keys and build the path (all validation happens here).
+    ///
+    /// One key is a static camera. Keys need strictly increasing finite times, finite
+    /// values, fov in (0°, 180°), valid LookAts (eye ≠ look, up not ∥ view), affine
+    /// nonsingular matrices, and whatever the scheme needs: rotation-based schemes
+    /// refuse reflections; `alexa` a key without a principal real log (e.g. 180°);
+    /// `alexa-local` a segment whose local logs fail; `lookat-lerp` a segment whose
+    /// lerped LookAt degenerates inside it.
     ///
     /// # Errors
-    /// Bad keys or a scheme that cannot take them.
+    /// [`PathError::NoKeys`]; otherwise [`PathError::Key`] naming the 0-based key, or
+    /// [`PathError::Segment`] naming the segment, around the problem:
+    /// [`PathError::NonFinite`], [`PathError::FovOutOfRange`],
+    /// [`PathError::TimeNotIncreasing`] (out of order or two keys at one time),
+    /// [`PathError::EyeEqualsLook`], [`PathError::UpParallelToView`],
+    /// [`PathError::NotAffine`], [`PathError::Singular`], [`PathError::Reflection`],
+    /// [`PathError::NoPrincipalLog`], [`PathError::NotConverged`], [`PathError::Residual`].
     pub fn new(scheme: Scheme, keys: Vec<Key>) -> Result<Self, PathError> {
-        let matrices = keys
+        if keys.is_empty() {
+            return Err(PathError::NoKeys);
+        }
+        let mut matrices = Vec::with_capacity(keys.len());
+        for (i, k) in keys.iter().enumerate() {
+            matrices.push(key_matrix(k, scheme).map_err(|e| e.at_key(i))?);
+            if i > 0 && !(k.time > keys[i - 1].time) {
+                return Err(PathError::TimeNotIncreasing {
+                    previous: keys[i - 1].time,
+                    time: k.time,
+                }
+                .at_key(i));
+            }
+        }
+        let lookats: Vec<LookAt> = keys
             .iter()
-            .map(|k| match k.pose {
-                Pose::LookAt(l) => l.world_from_camera(),
-                Pose::Matrix(m) => Ok(m),
+            .zip(&matrices)
+            .map(|(k, m)| match k.pose {
+                Pose::LookAt(l) => l,
+                Pose::Matrix(_) => LookAt::from_world_from_camera(m),
             })
-            .collect::<Result<Vec<_>, _>>()?;
-        Ok(Self { scheme, keys, matrices })
+            .collect();
+        let mut at_keys = matrices.clone();
+        if scheme == Scheme::LookAtLerp {
+            for (i, l) in lookats.iter().enumerate() {
+                at_keys[i] = l.world_from_camera().map_err(|e| e.at_key(i))?;
+            }
+        }
+        let trs: Vec<Trs> = if matches!(
+            scheme,
+            Scheme::TrsSlerp | Scheme::AlexaLocal | Scheme::Screw
+        ) {
+            matrices
+                .iter()
+                .enumerate()
+                .map(|(i, m)| decompose(m).map_err(|e| e.at_key(i)))
+                .collect::<Result<_, _>>()?
+        } else {
+            Vec::new()
+        };
+        let logs: Vec<DMat4> = if scheme == Scheme::Alexa {
+            matrices
+                .iter()
+                .enumerate()
+                .map(|(i, m)| log(m).map_err(|e| e.at_key(i)))
+                .collect::<Result<_, _>>()?
+        } else {
+            Vec::new()
+        };
+        let mut segments = Vec::with_capacity(keys.len().saturating_sub(1));
+        for i in 0..keys.len().saturating_sub(1) {
+            let (a, b) = (&matrices[i], &matrices[i + 1]);
+            let constant = at_keys[i] == at_keys[i + 1] && keys[i].fov_deg == keys[i + 1].fov_deg;
+            let interp = match scheme {
+                Scheme::MatrixLerp => Interp::MatrixLerp(MatrixLerp::new(a, b)),
+                Scheme::LookAtLerp => Interp::LookAtLerp(
+                    LookAtLerp::new(&lookats[i], &lookats[i + 1]).map_err(|e| e.at_segment(i))?,
+                ),
+                Scheme::TrsSlerp => Interp::TrsSlerp(TrsSlerp::from_trs(trs[i], trs[i + 1])),
+                Scheme::Alexa => Interp::Alexa(Alexa::from_logs(logs[i], logs[i + 1])),
+                Scheme::AlexaLocal => {
+                    let t = TrsSlerp::from_trs(trs[i], trs[i + 1]);
+                    Interp::AlexaLocal(
+                        AlexaLocal::from_trs_slerp(&t, a, b).map_err(|e| e.at_segment(i))?,
+                    )
+                }
+                Scheme::Screw => Interp::Screw(Screw::from_trs(&trs[i], &trs[i + 1])),
+            };
+            let seg = Segment { interp, constant };
+            // Belt and braces: a segment must evaluate finite.
+            for s in [0.25, 0.5, 0.75] {
+                if !seg.interp.eval(s).is_finite() {
+                    return Err(PathError::NonFinite {
+                        what: "interpolated matrix",
+                    }
+                    .at_segment(i));
+                }
+            }
+            segments.push(seg);
+        }
+        Ok(Self {
+            scheme,
+            keys,
+            matrices,
+            at_keys,
+            lookats,
+            segments,
+        })
     }
+
     /// The scheme.
     pub fn scheme(&self) -> Scheme {
         self.scheme
     }
-    /// The keys.
+
+    /// The keys, as given.
     pub fn keys(&self) -> &[Key] {
         &self.keys
     }
-    /// world_from_camera of each key.
+
+    /// world_from_camera of each key as given (a LookAt key's LookAt matrix, a matrix
+    /// key's matrix).
     pub fn key_matrices(&self) -> &[DMat4] {
         &self.matrices
     }
+
+    /// The LookAt form each key is lerped in by `lookat-lerp`: LookAt keys as given
+    /// (their look distance matters to the lerp), matrix keys by
+    /// [`LookAt::from_world_from_camera`]. A renderer that mirrors exact `lookat-lerp`
+    /// must lerp these, not the LookAt forms of [`CameraPath::key_matrices`].
+    pub fn key_lookats(&self) -> &[LookAt] {
+        &self.lookats
+    }
+
+    /// Time of the first key.
+    pub fn start_time(&self) -> f64 {
+        self.keys[0].time
+    }
+
+    /// Time of the last key.
+    pub fn end_time(&self) -> f64 {
+        self.keys[self.keys.len() - 1].time
+    }
+
     /// Index of the segment holding `t` and the local parameter s ∈ [0, 1].
+    ///
+    /// Before the first key (and for a NaN t) (0, 0); after the last key (n − 2, 1);
+    /// a single key gives (0, 0). At an inner key time tᵢ the later segment: (i, 0).
     pub fn segment(&self, t: f64) -> (usize, f64) {
         let n = self.keys.len();
-        if n == 1 || t <= self.keys[0].time {
+        if n == 1 || t.is_nan() || t <= self.keys[0].time {
             return (0, 0.0);
         }
         if t >= self.keys[n - 1].time {
-            return (n.saturating_sub(2), if n == 1 { 0.0 } else { 1.0 });
+            return (n - 2, 1.0);
         }
         let i = self.keys.partition_point(|k| k.time <= t) - 1;
         let (t0, t1) = (self.keys[i].time, self.keys[i + 1].time);
-        (i, (t - t0) / (t1 - t0))
+        (i, ((t - t0) / (t1 - t0)).clamp(0.0, 1.0))
     }
-    /// The camera at time `t`.
+
+    /// The camera at time `t`: the scheme's matrix and fov lerped in s.
     pub fn sample(&self, t: f64) -> CameraSample {
         let (i, s) = self.segment(t);
-        if self.keys.len() == 1 {
-            return CameraSample { world_from_camera: self.matrices[0], fov_deg: self.keys[0].fov_deg };
+        if self.keys.len() == 1 || s == 0.0 {
+            return CameraSample {
+                world_from_camera: self.at_keys[i],
+                fov_deg: self.keys[i].fov_deg,
+            };
         }
-        let a = self.matrices[i];
-        let b = self.matrices[i + 1];
+        if s == 1.0 {
+            return CameraSample {
+                world_from_camera: self.at_keys[i + 1],
+                fov_deg: self.keys[i + 1].fov_deg,
+            };
+        }
+        let seg = &self.segments[i];
+        let m = if seg.constant {
+            self.at_keys[i]
+        } else {
+            seg.interp.eval(s)
+        };
         CameraSample {
-            world_from_camera: a * (1.0 - s) + b * s,
+            world_from_camera: m,
             fov_deg: self.keys[i].fov_deg * (1.0 - s) + self.keys[i + 1].fov_deg * s,
         }
     }
+
     /// camera-to-world at `t`.
     pub fn world_from_camera(&self, t: f64) -> DMat4 {
         self.sample(t).world_from_camera
     }
-    /// True when every key has the same matrix and fov.
+
+    /// True when every key gives the same matrix and fov (the path is constant).
     pub fn is_static(&self) -> bool {
-        self.matrices.windows(2).all(|w| w[0] == w[1])
+        self.at_keys.windows(2).all(|w| w[0] == w[1])
             && self.keys.windows(2).all(|w| w[0].fov_deg == w[1].fov_deg)
+    }
+
+    /// Key times strictly inside (a, b).
+    pub fn key_times_in(&self, a: f64, b: f64) -> impl Iterator<Item = f64> + '_ {
+        self.keys
+            .iter()
+            .map(|k| k.time)
+            .filter(move |&t| t > a && t < b)
     }
 }

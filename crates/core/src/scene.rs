@@ -100,6 +100,6 @@ pub struct SceneDesc {
 
 mod file;
 pub use file::{
-    load_camera, load_scene, parse_camera, parse_scene, SceneError, MAX_IMAGE_SIDE,
-    MAX_SPP, MAX_TABLE_ENTRIES,
+    load_camera, load_scene, parse_camera, parse_scene, SceneError, MAX_IMAGE_SIDE, MAX_SPP,
+    MAX_TABLE_ENTRIES,
 };

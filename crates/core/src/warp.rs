@@ -1,30 +1,69 @@
 //! Time warps of the shutter fraction and the shutter interval.
+//!
+//! The lab's wish of "nonlinear weighting": rays get u uniform in [0, 1), the warp
+//! maps it to w(u), and the ray's key time is open·(1 − w) + close·w. A warp whose
+//! slope is small near one end puts more rays (ray times) there.
 
-/// A monotone map of the shutter fraction u ∈ [0, 1] onto itself.
+use crate::PathError;
+
+/// A monotone map of the shutter fraction u ∈ [0, 1] onto itself, w(0) = 0, w(1) = 1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum TimeWarp {
-    /// w(u) = u.
+    /// w(u) = u: ray times uniform over the shutter.
     Linear,
-    /// w(u) = u².
+    /// w(u) = u²: slow start, more ray times near open (density ∝ 1/√w).
     EaseIn,
-    /// w(u) = 1 − (1 − u)².
+    /// w(u) = 1 − (1 − u)²: slow end, more ray times near close.
     EaseOut,
-    /// w(u) = 3u² − 2u³.
+    /// w(u) = 3u² − 2u³: slow at both ends, more ray times near open and close.
     Smoothstep,
-    /// Bias weight b ∈ (0, 1) toward the start (b < ½) or end (b > ½).
+    /// Schlick's bias, w(u) = u^(ln b / ln ½), b ∈ (0, 1), w(½) = b (C. Schlick, "Fast
+    /// alternatives to Perlin's bias and gain functions", Graphics Gems IV, 1994).
+    /// b > ½ weights the END: w(u) ≥ u, so more ray times fall near close;
+    /// b < ½ weights the start; b = ½ is linear.
     Bias(f64),
 }
 
 impl TimeWarp {
-    /// Apply the warp.
+    /// A validated [`TimeWarp::Bias`].
+    ///
+    /// # Errors
+    /// [`PathError::BadBias`] unless 0 < b < 1.
+    pub fn bias(b: f64) -> Result<TimeWarp, PathError> {
+        let w = TimeWarp::Bias(b);
+        w.validate()?;
+        Ok(w)
+    }
+
+    /// Check the warp's parameter.
+    ///
+    /// # Errors
+    /// [`PathError::BadBias`] for a bias outside (0, 1) (or NaN).
+    pub fn validate(&self) -> Result<(), PathError> {
+        match *self {
+            TimeWarp::Bias(b) if !(b > 0.0 && b < 1.0) => Err(PathError::BadBias(b)),
+            _ => Ok(()),
+        }
+    }
+
+    /// Apply the warp: u is clamped to [0, 1] (NaN counts as 0), w(0) = 0 and
+    /// w(1) = 1 exactly. An invalid bias is clamped into [1e-6, 1 − 1e-6] so the result
+    /// is never NaN (validate first to refuse it instead).
     pub fn apply(&self, u: f64) -> f64 {
-        let u = u.clamp(0.0, 1.0);
+        let u = if u >= 0.0 { u.min(1.0) } else { 0.0 };
         match *self {
             TimeWarp::Linear => u,
             TimeWarp::EaseIn => u * u,
             TimeWarp::EaseOut => 1.0 - (1.0 - u) * (1.0 - u),
             TimeWarp::Smoothstep => u * u * (3.0 - 2.0 * u),
-            TimeWarp::Bias(b) => u.powf((1.0 - b).ln() / 0.5f64.ln()),
+            TimeWarp::Bias(b) => {
+                let b = if b.is_nan() {
+                    0.5
+                } else {
+                    b.clamp(1e-6, 1.0 - 1e-6)
+                };
+                u.powf(b.ln() / 0.5f64.ln())
+            }
         }
     }
 }
@@ -41,9 +80,94 @@ pub struct Shutter {
 }
 
 impl Shutter {
-    /// Key time of shutter fraction u: open·(1−w) + close·w with w = warp(u).
+    /// A validated shutter.
+    ///
+    /// # Errors
+    /// [`PathError::BadShutter`] unless open and close are finite with open ≤ close;
+    /// [`PathError::BadBias`] for a bad warp.
+    pub fn new(open: f64, close: f64, warp: TimeWarp) -> Result<Shutter, PathError> {
+        let s = Shutter { open, close, warp };
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Check the interval and the warp.
+    ///
+    /// # Errors
+    /// As [`Shutter::new`].
+    pub fn validate(&self) -> Result<(), PathError> {
+        if !(self.open.is_finite() && self.close.is_finite() && self.open <= self.close) {
+            return Err(PathError::BadShutter {
+                open: self.open,
+                close: self.close,
+            });
+        }
+        self.warp.validate()
+    }
+
+    /// Key time of shutter fraction u: open·(1−w) + close·w with w = warp(u);
+    /// u = 0 gives open and u = 1 gives close exactly.
     pub fn time(&self, u: f64) -> f64 {
         let w = self.warp.apply(u);
         self.open * (1.0 - w) + self.close * w
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const WARPS: [TimeWarp; 6] = [
+        TimeWarp::Linear,
+        TimeWarp::EaseIn,
+        TimeWarp::EaseOut,
+        TimeWarp::Smoothstep,
+        TimeWarp::Bias(0.2),
+        TimeWarp::Bias(0.8),
+    ];
+
+    #[test]
+    fn ends_exact_and_monotone() {
+        for w in WARPS {
+            assert_eq!(w.apply(0.0), 0.0, "{w:?}");
+            assert_eq!(w.apply(1.0), 1.0, "{w:?}");
+            assert_eq!(w.apply(-1.0), 0.0);
+            assert_eq!(w.apply(f64::NAN), 0.0);
+            assert_eq!(w.apply(2.0), 1.0);
+            let mut prev = 0.0;
+            for i in 1..=100 {
+                let v = w.apply(i as f64 / 100.0);
+                assert!(v >= prev, "{w:?}");
+                prev = v;
+            }
+        }
+    }
+
+    #[test]
+    fn closed_forms() {
+        let u: f64 = 0.3;
+        assert_eq!(TimeWarp::EaseIn.apply(u), 0.09);
+        assert!((TimeWarp::EaseOut.apply(u) - 0.51).abs() < 1e-15);
+        assert!((TimeWarp::Smoothstep.apply(u) - (3.0 * 0.09 - 2.0 * 0.027)).abs() < 1e-15);
+        // Schlick: w(½) = b, and b > ½ pushes ray times toward the end.
+        assert!((TimeWarp::Bias(0.8).apply(0.5) - 0.8).abs() < 1e-15);
+        assert!(TimeWarp::Bias(0.8).apply(u) > u);
+        assert!(TimeWarp::Bias(0.2).apply(u) < u);
+        assert!((TimeWarp::Bias(0.5).apply(u) - u).abs() < 1e-15);
+    }
+
+    #[test]
+    fn bias_and_shutter_validation() {
+        assert!(TimeWarp::bias(0.7).is_ok());
+        for b in [0.0, 1.0, -0.5, f64::NAN] {
+            assert!(matches!(TimeWarp::bias(b), Err(PathError::BadBias(_))));
+            assert!(TimeWarp::Bias(b).apply(0.5).is_finite());
+        }
+        assert!(Shutter::new(1.0, 0.0, TimeWarp::Linear).is_err());
+        assert!(Shutter::new(0.0, f64::INFINITY, TimeWarp::Linear).is_err());
+        let s = Shutter::new(2.0, 4.0, TimeWarp::EaseIn).unwrap();
+        assert_eq!(s.time(0.0), 2.0);
+        assert_eq!(s.time(1.0), 4.0);
+        assert_eq!(s.time(0.5), 2.5);
     }
 }

@@ -546,13 +546,15 @@ fn mesh(index: usize, raw: &Spanned<RawMesh>, dir: &Path) -> Result<MeshDesc, Lo
                         Some(a) if rr.degrees.is_finite() => {
                             DMat4::from_axis_angle(a, rr.degrees.to_radians())
                         }
-                        _ => return Err(Located::new(
-                            r.span(),
-                            format!(
+                        _ => {
+                            return Err(Located::new(
+                                r.span(),
+                                format!(
                                 "`{}` must be {{ axis = [x, y, z] (non-zero), degrees = number }}",
                                 field("rotate")
                             ),
-                        )),
+                            ))
+                        }
                     }
                 }
             };

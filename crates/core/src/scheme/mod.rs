@@ -1,22 +1,37 @@
-//! The interpolation schemes, by the names the CLI uses.
+//! The interpolation schemes, by the names the CLI uses; one file a scheme.
 
 use std::fmt;
 use std::str::FromStr;
 
+pub mod alexa;
+pub mod alexa_local;
+pub mod lookat_lerp;
+pub mod matrix_lerp;
+pub mod screw;
+pub mod trs_slerp;
+
+pub use alexa::Alexa;
+pub use alexa_local::AlexaLocal;
+pub use lookat_lerp::LookAtLerp;
+pub use matrix_lerp::MatrixLerp;
+pub use screw::Screw;
+pub use trs_slerp::TrsSlerp;
+
 /// One way of interpolating between two camera keys.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Scheme {
-    /// `matrix-lerp`: element-wise (1−s)·A + s·B.
+    /// `matrix-lerp`: element-wise (1−s)·A + s·B ([`MatrixLerp`]).
     MatrixLerp,
-    /// `lookat-lerp`: lerp eye, look and up, then LookAt.
+    /// `lookat-lerp`: lerp eye, look and up, then LookAt ([`LookAtLerp`]).
     LookAtLerp,
-    /// `trs-slerp`: lerp T, slerp R, lerp S of the polar decomposition.
+    /// `trs-slerp`: lerp T, slerp R, lerp S of the polar decomposition ([`TrsSlerp`]).
     TrsSlerp,
-    /// `alexa`: exp((1−s)·log A + s·log B).
+    /// `alexa`: exp((1−s)·log A + s·log B) ([`Alexa`]).
     Alexa,
-    /// `alexa-local`: Alexa's formula in the frame of the segment's middle pose.
+    /// `alexa-local`: Alexa's formula in the frame of the segment's middle pose
+    /// ([`AlexaLocal`]).
     AlexaLocal,
-    /// `screw`: dual-quaternion ScLERP of the rigid part, lerp of the stretch.
+    /// `screw`: dual-quaternion ScLERP of the rigid part, lerp of the stretch ([`Screw`]).
     Screw,
 }
 
@@ -42,6 +57,15 @@ impl Scheme {
             Scheme::Screw => "screw",
         }
     }
+
+    /// True for the schemes built on a rotation (polar factor or log): they refuse
+    /// reflections (det < 0) and keep rigid keys rigid.
+    pub fn is_rotation_based(self) -> bool {
+        matches!(
+            self,
+            Scheme::TrsSlerp | Scheme::Alexa | Scheme::AlexaLocal | Scheme::Screw
+        )
+    }
 }
 
 impl fmt::Display for Scheme {
@@ -64,3 +88,20 @@ impl FromStr for Scheme {
             .ok_or_else(|| UnknownScheme(s.to_string()))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip() {
+        for s in Scheme::ALL {
+            assert_eq!(s.name().parse::<Scheme>(), Ok(s));
+            assert_eq!(s.to_string(), s.name());
+        }
+        assert!("lerp".parse::<Scheme>().is_err());
+    }
+}
+
+#[cfg(test)]
+mod tests_per_scheme;

@@ -1,0 +1,240 @@
+//! Principal matrix logarithm by inverse scaling and squaring.
+//!
+//! C. S. Kenney, A. J. Laub, "Condition estimates for matrix functions", SIAM J. Matrix
+//! Anal. Appl. 10, 1989; N. J. Higham, "Evaluating Padé approximants of the matrix
+//! logarithm", SIAM J. Matrix Anal. Appl. 22(4), 2001: log A = 2ᵏ·log(A^(1/2ᵏ)), with
+//! square roots (Denman–Beavers, [`crate::matrix_sqrt`]) until ‖A^(1/2ᵏ) − I‖ ≤
+//! [`LOG_PADE_RADIUS`], then the [8/8] Padé approximant in partial fractions,
+//! log(I + X) ≈ Σⱼ wⱼ X (I + xⱼ X)⁻¹ with the Gauss–Legendre nodes xⱼ and weights wⱼ
+//! on [0, 1] (Higham 2001, eq. 4.3).
+
+use glam::DMat4;
+
+use crate::linalg::{check_principal, is_affine, is_finite4, linear, norm1, scaling_norm};
+use crate::matrix_exp::exp_unchecked;
+use crate::matrix_sqrt::sqrt;
+use crate::tolerance::{LOG_MAX_SQRTS, LOG_PADE_RADIUS, LOG_RESIDUAL};
+use crate::PathError;
+
+/// Number of Gauss–Legendre nodes of the Padé log ([m/m] with m = 8).
+const PADE_M: usize = 8;
+
+/// Gauss–Legendre nodes and weights on [0, 1], m points (Newton on Pₘ, Golub–Welsch-free).
+fn gauss_legendre(m: usize) -> ([f64; PADE_M], [f64; PADE_M]) {
+    let mut x = [0.0; PADE_M];
+    let mut w = [0.0; PADE_M];
+    for i in 0..m {
+        // Initial guess (Tricomi), then Newton on the Legendre recurrence.
+        let mut z = (std::f64::consts::PI * (i as f64 + 0.75) / (m as f64 + 0.5)).cos();
+        let mut dp = 0.0;
+        for _ in 0..100 {
+            let (mut p0, mut p1) = (1.0, z);
+            for k in 2..=m {
+                let p2 = ((2 * k - 1) as f64 * z * p1 - (k - 1) as f64 * p0) / k as f64;
+                p0 = p1;
+                p1 = p2;
+            }
+            dp = m as f64 * (z * p1 - p0) / (z * z - 1.0);
+            let dz = p1 / dp;
+            z -= dz;
+            if dz.abs() < 1e-16 {
+                break;
+            }
+        }
+        x[i] = (1.0 - z) / 2.0;
+        w[i] = 1.0 / ((1.0 - z * z) * dp * dp);
+    }
+    (x, w)
+}
+
+/// log(I + X) by the [8/8] Padé approximant in partial fractions (valid for ‖X‖ ≤ ¼).
+fn pade_log1p(x: &DMat4) -> DMat4 {
+    let (nodes, weights) = gauss_legendre(PADE_M);
+    let id = DMat4::IDENTITY;
+    let mut sum = DMat4::ZERO;
+    for j in 0..PADE_M {
+        sum += (*x * (id + *x * nodes[j]).inverse()) * weights[j];
+    }
+    sum
+}
+
+/// The principal logarithm log A: the unique X with exp X = A whose eigenvalues have
+/// imaginary parts in (−π, π).
+///
+/// log I = 0 exactly. For an affine A the 3×3 part's eigenvalues are checked first, so
+/// a rotation within [`crate::tolerance::HALF_TURN_MARGIN`] of 180° (whose log is not
+/// unique or not usable) is refused, and the result's bottom row is set to exactly
+/// (0, 0, 0, 0). The result must satisfy ‖exp(X) − A‖₁ ≤ [`LOG_RESIDUAL`]·‖A‖₁.
+///
+/// # Errors
+/// [`PathError::NonFinite`] for a non-finite A; [`PathError::NoPrincipalLog`] when A has
+/// an eigenvalue on the closed negative real axis (reflection, 180° rotation, singular);
+/// [`PathError::NotConverged`] / [`PathError::Residual`] when an iteration or the
+/// residual check fails. Never a NaN.
+pub fn log(a: &DMat4) -> Result<DMat4, PathError> {
+    if !is_finite4(a) {
+        return Err(PathError::NonFinite {
+            what: "logarithm argument",
+        });
+    }
+    if *a == DMat4::IDENTITY {
+        return Ok(DMat4::ZERO);
+    }
+    let affine = is_affine(a);
+    if affine {
+        check_principal(&linear(a))?;
+    }
+    let id = DMat4::IDENTITY;
+    let mut x = *a;
+    let mut k = 0;
+    while scaling_norm(&(x - id)) > LOG_PADE_RADIUS {
+        if k == LOG_MAX_SQRTS {
+            return Err(PathError::NotConverged {
+                what: "inverse scaling and squaring",
+                iterations: LOG_MAX_SQRTS,
+            });
+        }
+        x = sqrt(&x)?;
+        k += 1;
+    }
+    let mut l = pade_log1p(&(x - id)) * 2f64.powi(k as i32);
+    if affine {
+        l.x_axis.w = 0.0;
+        l.y_axis.w = 0.0;
+        l.z_axis.w = 0.0;
+        l.w_axis.w = 0.0;
+    }
+    if !is_finite4(&l) {
+        return Err(PathError::NonFinite {
+            what: "matrix logarithm",
+        });
+    }
+    let residual = norm1(&(exp_unchecked(&l) - *a)) / norm1(a);
+    if !(residual <= LOG_RESIDUAL) {
+        return Err(PathError::Residual {
+            what: "matrix logarithm",
+            residual,
+            tolerance: LOG_RESIDUAL,
+        });
+    }
+    Ok(l)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::{affine, frobenius};
+    use crate::matrix_exp::exp;
+    use glam::{DMat3, DVec3, DVec4};
+    use proptest::prelude::*;
+
+    fn skew(w: DVec3) -> DMat3 {
+        DMat3::from_cols(
+            DVec3::new(0.0, w.z, -w.y),
+            DVec3::new(-w.z, 0.0, w.x),
+            DVec3::new(w.y, -w.x, 0.0),
+        )
+    }
+
+    #[test]
+    fn gauss_legendre_integrates_polynomials() {
+        let (x, w) = gauss_legendre(PADE_M);
+        assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+        // ∫₀¹ x¹⁵ dx = 1/16 exactly for 8 points.
+        let i: f64 = x.iter().zip(&w).map(|(x, w)| w * x.powi(15)).sum();
+        assert!((i - 1.0 / 16.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn log_of_rotation_is_axis_angle_skew() {
+        // Rotation built by Rodrigues' formula here, independently of glam.
+        for &(theta, axis) in &[
+            (1e-6, DVec3::new(0.0, 0.0, 1.0)),
+            (0.7, DVec3::new(1.0, 2.0, 3.0)),
+            (2.5, DVec3::new(-1.0, 0.5, 0.0)),
+            (179.9f64.to_radians(), DVec3::new(0.0, 1.0, 0.0)),
+        ] {
+            let n = axis.normalize();
+            let k = skew(n);
+            let r = DMat3::IDENTITY + k * theta.sin() + k * k * (1.0 - theta.cos());
+            let l = log(&DMat4::from_mat3(r)).unwrap();
+            let mut want = DMat4::from_mat3(skew(n * theta));
+            want.w_axis = DVec4::ZERO;
+            let err = frobenius(&(l - want));
+            let tol = if theta > 3.0 { 1e-9 } else { 1e-13 };
+            assert!(err <= tol * theta.max(1e-300) + 1e-15, "θ={theta}: {err:e}");
+        }
+    }
+
+    #[test]
+    fn log_refuses_half_turn_reflection_singular() {
+        // A camera looking down world +z: R = diag(−1, 1, −1), exactly 180° about y.
+        let half = DMat4::from_mat3(DMat3::from_diagonal(DVec3::new(-1.0, 1.0, -1.0)));
+        let e = log(&half).unwrap_err();
+        assert!(matches!(e, PathError::NoPrincipalLog { .. }), "{e}");
+        let mirror = DMat4::from_mat3(DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0)));
+        assert!(matches!(
+            log(&mirror),
+            Err(PathError::NoPrincipalLog { .. })
+        ));
+        let flat = DMat4::from_mat3(DMat3::from_diagonal(DVec3::new(1.0, 0.0, 1.0)));
+        assert!(matches!(log(&flat), Err(PathError::NoPrincipalLog { .. })));
+        let mut nan = DMat4::IDENTITY;
+        nan.y_axis.y = f64::INFINITY;
+        assert!(matches!(log(&nan), Err(PathError::NonFinite { .. })));
+    }
+
+    #[test]
+    fn log_of_far_translation() {
+        for &d in &[1e5, 1e7] {
+            let m = affine(&DMat3::from_rotation_y(0.3), DVec3::new(d, -d, 0.5 * d));
+            let l = log(&m).unwrap();
+            let back = exp(&l).unwrap();
+            assert!(frobenius(&(back - m)) <= 1e-12 * frobenius(&m), "d={d}");
+            // The rotation block is the axis–angle skew of 0.3 about y.
+            let rot = DMat3::from_mat4(l);
+            assert!(crate::linalg::frobenius3(&(rot - skew(DVec3::Y * 0.3))) < 1e-12);
+            assert_eq!(l.row(3), DVec4::ZERO);
+        }
+    }
+
+    fn arb_affine() -> impl Strategy<Value = DMat4> {
+        (
+            prop::array::uniform3(-1.0f64..1.0),
+            0.0f64..2.8,
+            prop::array::uniform3(0.5f64..2.0),
+            prop::array::uniform3(-10.0f64..10.0),
+            prop::array::uniform3(-0.3f64..0.3),
+        )
+            .prop_filter_map("axis", |(ax, ang, sc, t, sh)| {
+                let axis = DVec3::from_array(ax).try_normalize()?;
+                let s = DMat3::from_cols(
+                    DVec3::new(sc[0], sh[0], sh[1]),
+                    DVec3::new(sh[0], sc[1], sh[2]),
+                    DVec3::new(sh[1], sh[2], sc[2]),
+                );
+                if s.determinant() <= 0.1 {
+                    return None;
+                }
+                let m = affine(
+                    &(DMat3::from_axis_angle(axis, ang) * s),
+                    DVec3::from_array(t),
+                );
+                // Only matrices with a real principal log (no eigenvalue on (−∞, 0]).
+                crate::linalg::check_principal(&DMat3::from_mat4(m))
+                    .ok()
+                    .map(|_| m)
+            })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 128, failure_persistence: None, rng_seed: proptest::test_runner::RngSeed::Fixed(1), ..ProptestConfig::default() })]
+        #[test]
+        fn exp_of_log_is_a(a in arb_affine()) {
+            let l = log(&a).unwrap();
+            let back = exp(&l).unwrap();
+            let rel = frobenius(&(back - a)) / frobenius(&a);
+            prop_assert!(rel <= 1e-12, "rel {rel:e} for {a:?}");
+        }
+    }
+}

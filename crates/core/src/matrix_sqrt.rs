@@ -1,0 +1,185 @@
+//! Principal matrix square root by the Denman–Beavers iteration in product form.
+//!
+//! E. D. Denman, A. N. Beavers, "The matrix sign function and computations in
+//! systems", Appl. Math. Comput. 2, 1976; product form with determinant scaling as in
+//! N. J. Higham, *Functions of Matrices*, SIAM 2008, eqs. (6.17) and (6.28):
+//! Mₖ₊₁ = ½(I + (μ²Mₖ + μ⁻²Mₖ⁻¹)/2), Yₖ₊₁ = ½ μ Yₖ (I + μ⁻²Mₖ⁻¹), M₀ = Y₀ = A,
+//! μₖ = |det Mₖ|^(−1/(2n)); Yₖ → A^½, Mₖ → I.
+
+use glam::DMat4;
+
+use crate::linalg::{check_principal, is_affine, is_finite4, linear, norm1};
+use crate::tolerance::{SQRT_CONVERGENCE, SQRT_MAX_ITERATIONS, SQRT_RESIDUAL};
+use crate::PathError;
+
+/// The principal square root A^½ (the one whose eigenvalues have positive real part).
+///
+/// For an affine A (bottom row (0,0,0,1)) the 3×3 part's eigenvalues are checked first
+/// ([`crate::linalg::check_principal`]); the iteration is capped at
+/// [`SQRT_MAX_ITERATIONS`], refuses a singular iterate, and the result must satisfy
+/// ‖Y² − A‖₁ ≤ [`SQRT_RESIDUAL`]·‖A‖₁. sqrt(I) = I exactly.
+///
+/// # Errors
+/// [`PathError::NonFinite`] for a non-finite A; [`PathError::NoPrincipalLog`] when A has
+/// an eigenvalue on the closed negative real axis (no real principal root: e.g. a
+/// rotation of 180°) or an iterate turns singular; [`PathError::NotConverged`] and
+/// [`PathError::Residual`] when the iteration fails its tests. Never a NaN.
+pub fn sqrt(a: &DMat4) -> Result<DMat4, PathError> {
+    if !is_finite4(a) {
+        return Err(PathError::NonFinite {
+            what: "square-root argument",
+        });
+    }
+    if *a == DMat4::IDENTITY {
+        return Ok(DMat4::IDENTITY);
+    }
+    if is_affine(a) {
+        check_principal(&linear(a))?;
+    }
+    let id = DMat4::IDENTITY;
+    let mut m = *a;
+    let mut y = *a;
+    let mut scaling = true;
+    let mut converged = false;
+    for _ in 0..SQRT_MAX_ITERATIONS {
+        let det = m.determinant();
+        if !(det.abs() > f64::MIN_POSITIVE) || !det.is_finite() {
+            return Err(PathError::NoPrincipalLog {
+                reason: "singular Denman–Beavers iterate: an eigenvalue on the negative real axis"
+                    .into(),
+            });
+        }
+        let mu = if scaling {
+            det.abs().powf(-1.0 / 8.0)
+        } else {
+            1.0
+        };
+        let minv = m.inverse();
+        let mu2 = mu * mu;
+        let y_next = y * (id + minv * (1.0 / mu2)) * (0.5 * mu);
+        let m_next = (id + (m * mu2 + minv * (1.0 / mu2)) * 0.5) * 0.5;
+        if !is_finite4(&y_next) || !is_finite4(&m_next) {
+            return Err(PathError::NoPrincipalLog {
+                reason: "Denman–Beavers iterate overflowed".into(),
+            });
+        }
+        let step = norm1(&(y_next - y)) / norm1(&y_next);
+        y = y_next;
+        m = m_next;
+        if norm1(&(m - id)) < 1e-2 {
+            scaling = false;
+        }
+        if step <= SQRT_CONVERGENCE {
+            converged = true;
+            break;
+        }
+    }
+    if !converged {
+        return Err(PathError::NotConverged {
+            what: "Denman–Beavers square root",
+            iterations: SQRT_MAX_ITERATIONS,
+        });
+    }
+    if is_affine(a) {
+        y.x_axis.w = 0.0;
+        y.y_axis.w = 0.0;
+        y.z_axis.w = 0.0;
+        y.w_axis.w = 1.0;
+    }
+    let residual = norm1(&(y * y - *a)) / norm1(a);
+    if !(residual <= SQRT_RESIDUAL) {
+        return Err(PathError::Residual {
+            what: "matrix square root",
+            residual,
+            tolerance: SQRT_RESIDUAL,
+        });
+    }
+    Ok(y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::affine;
+    use glam::{DMat3, DVec3, DVec4};
+    use proptest::prelude::*;
+
+    #[test]
+    fn sqrt_of_diagonal() {
+        let a = DMat4::from_diagonal(DVec4::new(4.0, 9.0, 0.25, 1.0));
+        let r = sqrt(&a).unwrap();
+        let want = DMat4::from_diagonal(DVec4::new(2.0, 3.0, 0.5, 1.0));
+        assert!(norm1(&(r - want)) < 1e-14);
+    }
+
+    #[test]
+    fn sqrt_of_rotation_halves_the_angle() {
+        for &theta in &[1e-6, 1.0, 3.0, 179.9f64.to_radians()] {
+            let r = DMat4::from_rotation_z(theta);
+            let h = sqrt(&r).unwrap();
+            // DB loses ~1/(π − θ)² near a half turn: 1e-10 at 179.9°.
+            let tol = if theta > 3.0 { 1e-10 } else { 1e-14 };
+            assert!(
+                norm1(&(h - DMat4::from_rotation_z(theta / 2.0))) < tol,
+                "θ={theta}"
+            );
+        }
+    }
+
+    #[test]
+    fn half_turn_and_reflection_have_no_real_root() {
+        let half = DMat4::from_mat3(DMat3::from_diagonal(DVec3::new(-1.0, 1.0, -1.0)));
+        let e = sqrt(&half).unwrap_err();
+        assert!(matches!(e, PathError::NoPrincipalLog { .. }), "{e}");
+        let mirror = DMat4::from_mat3(DMat3::from_diagonal(DVec3::new(-1.0, 1.0, 1.0)));
+        assert!(matches!(
+            sqrt(&mirror),
+            Err(PathError::NoPrincipalLog { .. })
+        ));
+        // A non-affine matrix with a negative eigenvalue: the iteration itself refuses.
+        let neg = DMat4::from_diagonal(DVec4::new(1.0, 1.0, 1.0, -1.0));
+        assert!(sqrt(&neg).is_err());
+        let mut nan = DMat4::IDENTITY;
+        nan.w_axis.x = f64::NAN;
+        assert!(matches!(sqrt(&nan), Err(PathError::NonFinite { .. })));
+    }
+
+    fn arb_affine() -> impl Strategy<Value = DMat4> {
+        (
+            prop::array::uniform3(-1.0f64..1.0),
+            0.0f64..2.8,
+            prop::array::uniform3(0.5f64..2.0),
+            prop::array::uniform3(-10.0f64..10.0),
+            prop::array::uniform3(-0.3f64..0.3),
+        )
+            .prop_filter_map("axis", |(ax, ang, sc, t, sh)| {
+                let axis = DVec3::from_array(ax).try_normalize()?;
+                let s = DMat3::from_cols(
+                    DVec3::new(sc[0], sh[0], sh[1]),
+                    DVec3::new(sh[0], sc[1], sh[2]),
+                    DVec3::new(sh[1], sh[2], sc[2]),
+                );
+                if s.determinant() <= 0.1 {
+                    return None;
+                }
+                let m = affine(
+                    &(DMat3::from_axis_angle(axis, ang) * s),
+                    DVec3::from_array(t),
+                );
+                // Only matrices with a real principal root (no eigenvalue on (−∞, 0]).
+                crate::linalg::check_principal(&DMat3::from_mat4(m))
+                    .ok()
+                    .map(|_| m)
+            })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 128, failure_persistence: None, rng_seed: proptest::test_runner::RngSeed::Fixed(2), ..ProptestConfig::default() })]
+        #[test]
+        fn sqrt_squared_is_a(a in arb_affine()) {
+            let r = sqrt(&a).unwrap();
+            let rel = crate::linalg::frobenius(&(r * r - a)) / crate::linalg::frobenius(&a);
+            prop_assert!(rel <= 1e-12, "rel {rel:e} for {a:?}");
+        }
+    }
+}

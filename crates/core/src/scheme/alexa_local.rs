@@ -1,0 +1,66 @@
+// alexa-local: Alexa's formula (M. Alexa, "Linear combination of transformations",
+// SIGGRAPH 2002, eq. (7)) taken in the frame of the segment's middle pose
+// C = trs-slerp(A, B, ½) (Shoemake & Duff 1992): C·exp((1−s)·log(C⁻¹A) + s·log(C⁻¹B)).
+
+//! `alexa-local`: Alexa's interpolation relative to the segment's middle pose.
+
+use glam::DMat4;
+
+use super::alexa::set_affine_row;
+use super::trs_slerp::TrsSlerp;
+use crate::matrix_exp::exp_unchecked;
+use crate::matrix_log::log;
+use crate::PathError;
+
+/// Alexa's formula in the frame of C = trs-slerp(A, B, ½).
+///
+/// C⁻¹A and C⁻¹B turn by half the segment's relative rotation (≤ 90° for rigid keys,
+/// since trs-slerp takes the shortest arc), so their principal logs exist even when A or
+/// B is itself a 180° rotation (a camera looking down world +z), and even for a
+/// segment that turns exactly 180°.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AlexaLocal {
+    /// The middle pose C.
+    pub middle: DMat4,
+    /// log(C⁻¹A).
+    pub log_a: DMat4,
+    /// log(C⁻¹B).
+    pub log_b: DMat4,
+}
+
+impl AlexaLocal {
+    /// Build C and the two local logs.
+    ///
+    /// # Errors
+    /// As [`TrsSlerp::new`] for the keys, and as [`log`] for C⁻¹A and C⁻¹B (e.g. strong
+    /// non-uniform stretch that puts an eigenvalue on the negative real axis).
+    pub fn new(a: &DMat4, b: &DMat4) -> Result<Self, PathError> {
+        Self::from_trs_slerp(&TrsSlerp::new(a, b)?, a, b)
+    }
+
+    /// With the trs-slerp of the keys already made.
+    ///
+    /// # Errors
+    /// As [`AlexaLocal::new`].
+    pub fn from_trs_slerp(trs: &TrsSlerp, a: &DMat4, b: &DMat4) -> Result<Self, PathError> {
+        let middle = trs.eval(0.5);
+        let inv = middle.inverse();
+        let mut ca = inv * *a;
+        let mut cb = inv * *b;
+        set_affine_row(&mut ca);
+        set_affine_row(&mut cb);
+        Ok(AlexaLocal {
+            middle,
+            log_a: log(&ca)?,
+            log_b: log(&cb)?,
+        })
+    }
+
+    /// C·exp((1−s)·log(C⁻¹A) + s·log(C⁻¹B)), bottom row exactly (0, 0, 0, 1);
+    /// s = 0 gives ≈ A and s = 1 ≈ B (the path returns the keys exactly).
+    pub fn eval(&self, s: f64) -> DMat4 {
+        let mut m = self.middle * exp_unchecked(&(self.log_a * (1.0 - s) + self.log_b * s));
+        set_affine_row(&mut m);
+        m
+    }
+}
