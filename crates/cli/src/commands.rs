@@ -145,7 +145,7 @@ fn check_output(out: &Path, allowed: &[&str]) -> Result<()> {
 
 /// The device a render runs on.
 enum Device {
-    Gpu(Gpu, GpuRenderer),
+    Gpu(Box<(Gpu, GpuRenderer)>),
     Cpu,
 }
 
@@ -157,7 +157,7 @@ impl Device {
         match Gpu::new() {
             Ok(gpu) => {
                 let r = GpuRenderer::new(&gpu.device).map_err(render_error)?;
-                Ok(Device::Gpu(gpu, r))
+                Ok(Device::Gpu(Box::new((gpu, r))))
             }
             Err(RenderError::NoAdapter(msg)) => {
                 eprintln!(
@@ -172,7 +172,7 @@ impl Device {
 
     fn name(&self) -> String {
         match self {
-            Device::Gpu(g, _) => format!("{} ({:?})", g.adapter_info.name, g.adapter_info.backend),
+            Device::Gpu(g) => format!("{} ({:?})", g.0.adapter_info.name, g.0.adapter_info.backend),
             Device::Cpu => format!(
                 "CPU reference tracer, {} threads",
                 std::thread::available_parallelism().map_or(1, |n| n.get())
@@ -193,8 +193,16 @@ impl Device {
             bar.set_position(done);
         };
         let image = match self {
-            Device::Gpu(g, r) => {
-                r.render(&g.device, &g.queue, scene, camera, settings, &mut progress)
+            Device::Gpu(g) => {
+                let (gpu, r) = &**g;
+                r.render(
+                    &gpu.device,
+                    &gpu.queue,
+                    scene,
+                    camera,
+                    settings,
+                    &mut progress,
+                )
             }
             Device::Cpu => render_cpu(scene, camera, settings, &mut progress),
         }

@@ -56,16 +56,21 @@ impl TimeWarp {
             TimeWarp::EaseIn => u * u,
             TimeWarp::EaseOut => 1.0 - (1.0 - u) * (1.0 - u),
             TimeWarp::Smoothstep => u * u * (3.0 - 2.0 * u),
-            TimeWarp::Bias(b) => {
-                let b = if b.is_nan() {
-                    0.5
-                } else {
-                    b.clamp(1e-6, 1.0 - 1e-6)
-                };
-                u.powf(b.ln() / 0.5f64.ln())
-            }
+            TimeWarp::Bias(b) => u.powf(bias_exponent(b)),
         }
     }
+}
+
+/// The exponent k = ln b / ln ½ of Schlick's bias w(u) = u^k, shared with the shader
+/// (which evaluates `pow(u, k)` in f32). An invalid bias is clamped into
+/// [1e-6, 1 − 1e-6] (NaN counts as ½), so k is finite and positive.
+pub fn bias_exponent(b: f64) -> f64 {
+    let b = if b.is_nan() {
+        0.5
+    } else {
+        b.clamp(1e-6, 1.0 - 1e-6)
+    };
+    b.ln() / 0.5f64.ln()
 }
 
 /// The shutter interval in key time and its warp.
