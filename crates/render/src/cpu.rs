@@ -1,0 +1,404 @@
+//! The CPU reference: the same camera, samples and shading as the shader, on obvhs's CPU
+//! traversal, threaded with `std::thread::scope`. The twin of `shaders/shade.wgsl` and
+//! `shaders/traverse.wgsl`'s triangle test.
+
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::time::Duration;
+
+use glam::{Vec3, Vec3A};
+use obvhs::ray::{Ray, RayHit};
+
+use crate::camera::{CameraGpu, FrameCamera};
+use crate::layout::{
+    AreaLight, TraceHit, TraceRay, Triangle, LIGHT_HIT_BIT, MISS, MODE_PRIMARY, MODE_SHADE,
+};
+use crate::sampling::{sample_1d, sample_2d, DIM_LIGHT, DIM_PIXEL, DIM_TIME};
+use crate::{check_settings, Image, RenderError, RenderSettings, Scene};
+
+/// intersect_triangle of traverse.wgsl (Möller–Trumbore): t if 0 < t < tmax, else ∞.
+#[inline]
+pub(crate) fn intersect_triangle(tri: &Triangle, origin: Vec3, direction: Vec3, tmax: f32) -> f32 {
+    let e1 = Vec3::from_array(tri.e1);
+    let e2 = Vec3::from_array(tri.e2);
+    let pvec = direction.cross(e2);
+    let det = e1.dot(pvec);
+    if det == 0.0 {
+        return f32::INFINITY;
+    }
+    let inv_det = 1.0 / det;
+    let tvec = origin - Vec3::from_array(tri.v0);
+    let u = tvec.dot(pvec) * inv_det;
+    if !(0.0..=1.0).contains(&u) {
+        return f32::INFINITY;
+    }
+    let qvec = tvec.cross(e1);
+    let v = direction.dot(qvec) * inv_det;
+    if v < 0.0 || u + v > 1.0 {
+        return f32::INFINITY;
+    }
+    let t = e2.dot(qvec) * inv_det;
+    if t > 0.0 && t < tmax {
+        t
+    } else {
+        f32::INFINITY
+    }
+}
+
+/// make_traversal_ray of traverse.wgsl: −0.0 components become +0.0.
+#[inline]
+fn clean_direction(d: Vec3) -> Vec3 {
+    Vec3::new(
+        if d.x == 0.0 { 0.0 } else { d.x },
+        if d.y == 0.0 { 0.0 } else { d.y },
+        if d.z == 0.0 { 0.0 } else { d.z },
+    )
+}
+
+/// Closest hit: (t, slot) or (tmax, MISS).
+pub(crate) fn closest_hit(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f32) -> (f32, u32) {
+    if scene.bvh.nodes.is_empty() {
+        return (tmax, MISS);
+    }
+    let d = clean_direction(direction);
+    let ray = Ray::new(Vec3A::from(origin), Vec3A::from(d), 0.0, tmax);
+    let mut hit = RayHit::none();
+    hit.t = tmax;
+    let tris = &scene.triangles;
+    let found = scene.bvh.ray_traverse(ray, &mut hit, |r, id| {
+        intersect_triangle(
+            &tris[id],
+            Vec3::from(r.origin),
+            Vec3::from(r.direction),
+            r.tmax,
+        )
+    });
+    if found && hit.primitive_id != u32::MAX {
+        (hit.t, hit.primitive_id)
+    } else {
+        (tmax, MISS)
+    }
+}
+
+/// Any hit before tmax.
+pub(crate) fn any_hit(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f32) -> (f32, u32) {
+    if scene.bvh.nodes.is_empty() {
+        return (tmax, MISS);
+    }
+    let d = clean_direction(direction);
+    let ray = Ray::new(Vec3A::from(origin), Vec3A::from(d), 0.0, tmax);
+    let tris = &scene.triangles;
+    let mut result = (tmax, MISS);
+    scene.bvh.ray_traverse_miss(ray, |r, id| {
+        let t = intersect_triangle(
+            &tris[id],
+            Vec3::from(r.origin),
+            Vec3::from(r.direction),
+            r.tmax,
+        );
+        if t < r.tmax {
+            result = (t, id as u32);
+        }
+        t
+    });
+    result
+}
+
+fn intersect_light(l: &AreaLight, origin: Vec3, d: Vec3, tmax: f32) -> f32 {
+    let n = Vec3::from_slice(&l.normal[..3]);
+    let denom = n.dot(d);
+    if denom >= 0.0 {
+        return f32::INFINITY;
+    }
+    let corner = Vec3::from_array(l.corner);
+    let t = (corner - origin).dot(n) / denom;
+    if !(t > 0.0 && t < tmax) {
+        return f32::INFINITY;
+    }
+    let q = origin + d * t - corner;
+    let eu = Vec3::from_slice(&l.edge_u[..3]);
+    let ev = Vec3::from_slice(&l.edge_v[..3]);
+    let a = q.dot(eu) / eu.dot(eu);
+    let b = q.dot(ev) / ev.dot(ev);
+    if !(0.0..=1.0).contains(&a) || !(0.0..=1.0).contains(&b) {
+        return f32::INFINITY;
+    }
+    t
+}
+
+fn shadow_offset(p: Vec3) -> f32 {
+    1e-4 * (1.0 + p.abs().max_element())
+}
+
+/// radiance of shade.wgsl: (rgb, t, primitive slot).
+pub(crate) fn radiance(
+    scene: &Scene,
+    mode: u32,
+    seed: u32,
+    origin: Vec3,
+    direction: Vec3,
+    pixel: u32,
+    index: u32,
+) -> ([f32; 3], f32, u32) {
+    let d = clean_direction(direction);
+    let (mut t, primitive) = closest_hit(scene, origin, d, f32::INFINITY);
+    let mut light_hit = MISS;
+    for (k, l) in scene.lights.iter().enumerate() {
+        let tl = intersect_light(l, origin, d, t);
+        if tl < t {
+            t = tl;
+            light_hit = k as u32;
+        }
+    }
+    if light_hit != MISS {
+        let e = scene.lights[light_hit as usize].emission;
+        return ([e[0], e[1], e[2]], t, LIGHT_HIT_BIT | light_hit);
+    }
+    if primitive == MISS {
+        return (scene.sky.to_array(), f32::INFINITY, MISS);
+    }
+    let tri = &scene.triangles[primitive as usize];
+    let material = &scene.materials[tri.material as usize];
+    let albedo = Vec3::from_slice(&material.albedo[..3]);
+    let mut n = Vec3::from_array(tri.e1)
+        .cross(Vec3::from_array(tri.e2))
+        .normalize();
+    if n.dot(d) > 0.0 {
+        n = -n;
+    }
+    if mode == MODE_PRIMARY {
+        return ((albedo * -n.dot(d)).to_array(), t, primitive);
+    }
+    let p = origin + d * t;
+    let p_shadow = p + n * shadow_offset(p);
+    let brdf = albedo * (1.0 / std::f32::consts::PI);
+    let mut rgb = Vec3::from_slice(&material.emission[..3]);
+    if let Some((sun_dir, irr)) = scene.sun {
+        let cos_s = n.dot(sun_dir);
+        if cos_s > 0.0 && any_hit(scene, p_shadow, sun_dir, f32::INFINITY).1 == MISS {
+            rgb += brdf * irr * cos_s;
+        }
+    }
+    for (k, l) in scene.lights.iter().enumerate() {
+        let uv = sample_2d(pixel, index, DIM_LIGHT + 2 * k as u32, seed);
+        let q = Vec3::from_array(l.corner)
+            + Vec3::from_slice(&l.edge_u[..3]) * uv[0]
+            + Vec3::from_slice(&l.edge_v[..3]) * uv[1];
+        let w = q - p_shadow;
+        let dist2 = w.dot(w);
+        let dist = dist2.sqrt();
+        let wi = w / dist;
+        let cos_s = n.dot(wi);
+        let cos_l = -Vec3::from_slice(&l.normal[..3]).dot(wi);
+        if cos_s > 0.0 && cos_l > 0.0 && any_hit(scene, p_shadow, wi, dist * (1.0 - 1e-4)).1 == MISS
+        {
+            rgb += brdf * Vec3::from_slice(&l.emission[..3]) * (cos_s * cos_l * l.area / dist2);
+        }
+    }
+    (rgb.to_array(), t, primitive)
+}
+
+/// One pixel sample, as the `render` kernel computes it.
+pub(crate) fn pixel_sample(
+    scene: &Scene,
+    cam: &CameraGpu,
+    settings: &RenderSettings,
+    mode: u32,
+    x: u32,
+    y: u32,
+    s: u32,
+) -> ([f32; 3], f32, u32) {
+    let pixel = y.wrapping_mul(settings.width).wrapping_add(x);
+    let jitter = sample_2d(pixel, s, DIM_PIXEL, settings.seed);
+    let u = sample_1d(pixel, s, DIM_TIME, settings.seed);
+    let w = cam.warp(u);
+    let time = cam.params.open * (1.0 - w) + cam.params.close * w;
+    let c = cam.camera_at(w, time);
+    let ray = cam.generate_ray(
+        [x as f32 + jitter[0], y as f32 + jitter[1]],
+        c,
+        settings.width,
+        settings.height,
+    );
+    radiance(
+        scene,
+        mode,
+        settings.seed,
+        ray.origin,
+        ray.direction,
+        pixel,
+        s,
+    )
+}
+
+/// Render on the CPU: the oracle of the GPU path, and its fallback without an adapter.
+///
+/// `progress(done, total)` counts pixel samples.
+///
+/// # Errors
+/// `RenderError::Settings` for a zero-sized image or zero spp.
+pub fn render_cpu(
+    scene: &Scene,
+    camera: &FrameCamera,
+    settings: &RenderSettings,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<Image, RenderError> {
+    render_cpu_mode(scene, camera, settings, MODE_SHADE, progress)
+}
+
+/// [`render_cpu`] with a kernel mode (`layout::MODE_PRIMARY` traces primary rays only).
+///
+/// # Errors
+/// As [`render_cpu`].
+pub fn render_cpu_mode(
+    scene: &Scene,
+    camera: &FrameCamera,
+    settings: &RenderSettings,
+    mode: u32,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<Image, RenderError> {
+    check_settings(settings)?;
+    let (w, h) = (settings.width as usize, settings.height as usize);
+    let cam = camera.gpu_data(scene.origin());
+    let total = w as u64 * h as u64 * u64::from(settings.spp);
+    let mut rgb = vec![[0.0f32; 3]; w * h];
+    let mut depth = vec![f32::INFINITY; w * h];
+    let mut primitive = vec![MISS; w * h];
+    let next_row = AtomicUsize::new(0);
+    let done = AtomicU64::new(0);
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(h.max(1));
+    let rows: Vec<std::sync::Mutex<Option<RowOut>>> =
+        (0..h).map(|_| std::sync::Mutex::new(None)).collect();
+    std::thread::scope(|scope| {
+        for _ in 0..threads {
+            scope.spawn(|| loop {
+                let y = next_row.fetch_add(1, Ordering::Relaxed);
+                if y >= h {
+                    break;
+                }
+                let mut out = RowOut {
+                    rgb: vec![[0.0; 3]; w],
+                    depth: vec![f32::INFINITY; w],
+                    primitive: vec![MISS; w],
+                };
+                for x in 0..w {
+                    let mut sum = [0.0f32; 3];
+                    for s in 0..settings.spp {
+                        let (c, t, p) =
+                            pixel_sample(scene, &cam, settings, mode, x as u32, y as u32, s);
+                        if s == 0 {
+                            sum = c;
+                            out.depth[x] = t;
+                            out.primitive[x] = p;
+                        } else {
+                            sum = [sum[0] + c[0], sum[1] + c[1], sum[2] + c[2]];
+                        }
+                    }
+                    out.rgb[x] = sum;
+                }
+                *rows[y].lock().expect("row lock") = Some(out);
+                done.fetch_add(w as u64 * u64::from(settings.spp), Ordering::Relaxed);
+            });
+        }
+        // The caller's callback runs on this thread only.
+        loop {
+            let d = done.load(Ordering::Relaxed);
+            progress(d, total);
+            if d >= total {
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    });
+    let inv = 1.0 / settings.spp as f32;
+    for (y, row) in rows.into_iter().enumerate() {
+        let out = row
+            .into_inner()
+            .expect("row lock")
+            .expect("every row rendered");
+        for x in 0..w {
+            let i = y * w + x;
+            rgb[i] = [
+                out.rgb[x][0] * inv,
+                out.rgb[x][1] * inv,
+                out.rgb[x][2] * inv,
+            ];
+            depth[i] = out.depth[x];
+            primitive[i] = scene.original_index(out.primitive[x]);
+        }
+    }
+    Ok(Image {
+        width: settings.width,
+        height: settings.height,
+        rgb,
+        depth,
+        primitive,
+    })
+}
+
+struct RowOut {
+    rgb: Vec<[f32; 3]>,
+    depth: Vec<f32>,
+    primitive: Vec<u32>,
+}
+
+/// The ray-list query on the CPU: closest (or any) hit of each render-space ray.
+pub fn trace_rays_cpu(scene: &Scene, rays: &[TraceRay]) -> Vec<TraceHit> {
+    rays.iter()
+        .map(|r| {
+            let o = Vec3::from_array(r.origin);
+            let d = Vec3::from_array(r.direction);
+            let (t, p) = if r.any_hit != 0 {
+                any_hit(scene, o, d, r.tmax)
+            } else {
+                closest_hit(scene, o, d, r.tmax)
+            };
+            TraceHit {
+                primitive: p,
+                t,
+                ..Default::default()
+            }
+        })
+        .collect()
+}
+
+/// One pixel of [`render_cpu`]: (mean rgb, sample 0's distance, sample 0's input
+/// triangle index), for spot checks of large GPU renders.
+///
+/// # Errors
+/// As [`render_cpu`], and `RenderError::Settings` for a pixel outside the image.
+pub fn render_cpu_pixel(
+    scene: &Scene,
+    camera: &FrameCamera,
+    settings: &RenderSettings,
+    x: u32,
+    y: u32,
+) -> Result<([f32; 3], f32, u32), RenderError> {
+    check_settings(settings)?;
+    if x >= settings.width || y >= settings.height {
+        return Err(RenderError::Settings(format!(
+            "pixel ({x}, {y}) is outside {}×{}",
+            settings.width, settings.height
+        )));
+    }
+    let cam = camera.gpu_data(scene.origin());
+    let mut sum = [0.0f32; 3];
+    let (mut depth, mut primitive) = (f32::INFINITY, MISS);
+    for s in 0..settings.spp {
+        let (c, t, p) = pixel_sample(scene, &cam, settings, MODE_SHADE, x, y, s);
+        if s == 0 {
+            sum = c;
+            depth = t;
+            primitive = p;
+        } else {
+            sum = [sum[0] + c[0], sum[1] + c[1], sum[2] + c[2]];
+        }
+    }
+    let inv = 1.0 / settings.spp as f32;
+    Ok((
+        [sum[0] * inv, sum[1] * inv, sum[2] * inv],
+        depth,
+        scene.original_index(primitive),
+    ))
+}

@@ -1,0 +1,425 @@
+//! The scene as the tracers see it: render-space triangles in BVH leaf order, materials,
+//! lights, sky, and one obvhs CWBVH over the triangles.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use glam::{DVec3, Vec3A};
+use obvhs::cwbvh::builder::build_cwbvh_from_tris;
+use obvhs::cwbvh::CwBvh;
+use obvhs::BvhBuildParams;
+use shutter_core::scene::{AreaLight as AreaLightDesc, SceneDesc, Sun};
+
+use crate::camera::FrameCamera;
+use crate::layout::{self, AreaLight, Material as GpuMaterial, Triangle};
+use crate::RenderError;
+
+/// A mesh material: diffuse albedo and emission, linear RGB.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// Diffuse albedo in [0, 1].
+    pub albedo: DVec3,
+    /// Emitted radiance.
+    pub emission: DVec3,
+}
+
+/// The lights and the sky of a scene, in world space.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Lighting {
+    /// Optional sun.
+    pub sun: Option<Sun>,
+    /// One-sided rectangular lights.
+    pub area_lights: Vec<AreaLightDesc>,
+    /// Radiance of rays that miss.
+    pub sky: DVec3,
+}
+
+/// The BVH build preset: obvhs `fast_build`.
+///
+/// Measured with the throughput example on the 203k-triangle dragon (lavapipe, 2 shared
+/// cores): builds take 0.11–0.16 s (`fastest`, `very_fast`, `fast`), 0.15–0.21 s
+/// (`medium`) and 0.26–0.39 s (`slow`, with spatial splits), while GPU primary-ray
+/// throughput was the same for all presets within the machine's run-to-run noise
+/// (±30%); `fastest_build` makes one-triangle leaves and twice the nodes. `fast_build` is
+/// the cheapest build with full 3-triangle leaves.
+pub fn default_build_params() -> BvhBuildParams {
+    BvhBuildParams::fast_build()
+}
+
+/// A scene ready to trace.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    origin: DVec3,
+    pub(crate) bvh: CwBvh,
+    pub(crate) triangles: Vec<Triangle>,
+    /// Original index of the triangle in each slot.
+    pub(crate) original: Vec<u32>,
+    pub(crate) materials: Vec<GpuMaterial>,
+    pub(crate) lights: Vec<AreaLight>,
+    pub(crate) sun: Option<(glam::Vec3, glam::Vec3)>,
+    pub(crate) sky: glam::Vec3,
+    build_time: Duration,
+}
+
+impl Scene {
+    /// Load every mesh of `desc` (OBJ through tobj, triangulated), transform it to world
+    /// space, and build the BVH in the camera-world space of `desc.camera` (origin at the
+    /// camera's eye at mid-shutter).
+    ///
+    /// # Errors
+    /// `RenderError::Mesh` naming the file (and the line, for a non-finite vertex) when a
+    /// file cannot be read or parsed, has no faces, or has NaN/inf vertices.
+    pub fn load(desc: &SceneDesc) -> Result<Scene, RenderError> {
+        let mid = 0.5 * (desc.camera.shutter.open + desc.camera.shutter.close);
+        let origin = desc
+            .camera
+            .path
+            .sample(mid)
+            .world_from_camera
+            .w_axis
+            .truncate();
+        let mut triangles = Vec::new();
+        let mut triangle_material = Vec::new();
+        let mut materials = Vec::new();
+        for (mi, mesh) in desc.meshes.iter().enumerate() {
+            let tris = load_obj_triangles(&mesh.path)?;
+            materials.push(Material {
+                albedo: mesh.albedo,
+                emission: mesh.emission,
+            });
+            for [a, b, c] in tris {
+                let m = &mesh.world_from_object;
+                let w = [
+                    m.transform_point3(a),
+                    m.transform_point3(b),
+                    m.transform_point3(c),
+                ];
+                if w.iter().any(|p| !p.is_finite()) {
+                    return Err(RenderError::Mesh {
+                        path: mesh.path.clone(),
+                        line: None,
+                        message: "a vertex is not finite after world_from_object".into(),
+                    });
+                }
+                triangles.push(w);
+                triangle_material.push(mi as u32);
+            }
+        }
+        let lighting = Lighting {
+            sun: desc.sun,
+            area_lights: desc.area_lights.clone(),
+            sky: desc.sky,
+        };
+        Scene::from_triangles(
+            &triangles,
+            &triangle_material,
+            &materials,
+            &lighting,
+            origin,
+        )
+    }
+
+    /// Build a scene from world-space triangles, each with an index into `materials`,
+    /// traced relative to `origin` (normally [`FrameCamera::origin`]).
+    ///
+    /// # Errors
+    /// `RenderError::Scene` for a non-finite vertex or a material index out of range.
+    pub fn from_triangles(
+        triangles: &[[DVec3; 3]],
+        triangle_material: &[u32],
+        materials: &[Material],
+        lighting: &Lighting,
+        origin: DVec3,
+    ) -> Result<Scene, RenderError> {
+        Scene::from_triangles_with(
+            triangles,
+            triangle_material,
+            materials,
+            lighting,
+            origin,
+            default_build_params(),
+        )
+    }
+
+    /// [`Scene::from_triangles`] with an explicit BVH build preset (for benchmarks).
+    ///
+    /// # Errors
+    /// As [`Scene::from_triangles`].
+    pub fn from_triangles_with(
+        triangles: &[[DVec3; 3]],
+        triangle_material: &[u32],
+        materials: &[Material],
+        lighting: &Lighting,
+        origin: DVec3,
+        params: BvhBuildParams,
+    ) -> Result<Scene, RenderError> {
+        if triangles.len() != triangle_material.len() {
+            return Err(RenderError::Scene(format!(
+                "{} triangles but {} material indices",
+                triangles.len(),
+                triangle_material.len()
+            )));
+        }
+        if triangles.len() >= (u32::MAX / 2) as usize {
+            return Err(RenderError::Scene(format!(
+                "{} triangles: too many",
+                triangles.len()
+            )));
+        }
+        for (i, t) in triangles.iter().enumerate() {
+            if t.iter().any(|p| !p.is_finite()) {
+                return Err(RenderError::Scene(format!(
+                    "triangle {i} has a non-finite vertex: {t:?}"
+                )));
+            }
+            if triangle_material[i] as usize >= materials.len() {
+                return Err(RenderError::Scene(format!(
+                    "triangle {i} uses material {} of {}",
+                    triangle_material[i],
+                    materials.len()
+                )));
+            }
+        }
+        // Render space: subtract the origin in f64, then round to f32.
+        let render: Vec<obvhs::triangle::Triangle> = triangles
+            .iter()
+            .map(|t| obvhs::triangle::Triangle {
+                v0: Vec3A::from((t[0] - origin).as_vec3()),
+                v1: Vec3A::from((t[1] - origin).as_vec3()),
+                v2: Vec3A::from((t[2] - origin).as_vec3()),
+            })
+            .collect();
+        let start = Instant::now();
+        let bvh = if render.is_empty() {
+            CwBvh::default()
+        } else {
+            let mut core = Duration::ZERO;
+            build_cwbvh_from_tris(&render, params, &mut core)
+        };
+        let build_time = start.elapsed();
+        // Reorder once so leaves index the triangle buffer directly.
+        let original = bvh.primitive_indices.clone();
+        let gpu_triangles = original
+            .iter()
+            .map(|&i| {
+                let t = &render[i as usize];
+                Triangle {
+                    v0: t.v0.to_array(),
+                    material: triangle_material[i as usize],
+                    e1: (t.v1 - t.v0).to_array(),
+                    _pad0: 0,
+                    e2: (t.v2 - t.v0).to_array(),
+                    _pad1: 0,
+                }
+            })
+            .collect();
+        let gpu_materials = materials
+            .iter()
+            .map(|m| GpuMaterial {
+                albedo: m.albedo.as_vec3().extend(0.0).to_array(),
+                emission: m.emission.as_vec3().extend(0.0).to_array(),
+            })
+            .collect();
+        let lights = lighting
+            .area_lights
+            .iter()
+            .map(|l| {
+                let n = l.edge_u.cross(l.edge_v);
+                AreaLight {
+                    corner: (l.corner - origin).as_vec3().to_array(),
+                    area: n.length() as f32,
+                    edge_u: l.edge_u.as_vec3().extend(0.0).to_array(),
+                    edge_v: l.edge_v.as_vec3().extend(0.0).to_array(),
+                    normal: n.normalize_or_zero().as_vec3().extend(0.0).to_array(),
+                    emission: l.emission.as_vec3().extend(0.0).to_array(),
+                }
+            })
+            .collect();
+        let sun = lighting.sun.map(|s| {
+            (
+                s.direction.normalize_or_zero().as_vec3(),
+                s.irradiance.as_vec3(),
+            )
+        });
+        Ok(Scene {
+            origin,
+            bvh,
+            triangles: gpu_triangles,
+            original,
+            materials: gpu_materials,
+            lights,
+            sun,
+            sky: lighting.sky.as_vec3(),
+            build_time,
+        })
+    }
+
+    /// Number of triangles (BVH slots; equal to the input count without spatial splits).
+    pub fn triangle_count(&self) -> usize {
+        self.triangles.len()
+    }
+
+    /// Number of BVH nodes.
+    pub fn node_count(&self) -> usize {
+        self.bvh.nodes.len()
+    }
+
+    /// Wall time of the BVH build.
+    pub fn build_time(&self) -> Duration {
+        self.build_time
+    }
+
+    /// The origin of render space (world coordinates).
+    pub fn origin(&self) -> DVec3 {
+        self.origin
+    }
+
+    /// The original (input) index of the triangle in BVH slot `slot`; passes MISS and
+    /// light ids through.
+    pub fn original_index(&self, slot: u32) -> u32 {
+        if slot == layout::MISS || slot & layout::LIGHT_HIT_BIT != 0 {
+            slot
+        } else {
+            self.original[slot as usize]
+        }
+    }
+
+    /// A world point in render space (f64 subtraction, then f32).
+    pub fn to_render_space(&self, p: DVec3) -> glam::Vec3 {
+        (p - self.origin).as_vec3()
+    }
+
+    /// True when `camera` shares this scene's origin (no precision lost between the two).
+    pub fn matches_camera(&self, camera: &FrameCamera) -> bool {
+        self.origin == camera.origin()
+    }
+}
+
+/// Triangles of an OBJ file in object space (tobj, triangulated).
+///
+/// # Errors
+/// `RenderError::Mesh` naming the file (and the line of a non-finite vertex) when the
+/// file cannot be read or parsed or has no faces.
+pub fn load_obj_triangles(path: &Path) -> Result<Vec<[DVec3; 3]>, RenderError> {
+    let err = |line: Option<usize>, message: String| RenderError::Mesh {
+        path: path.to_path_buf(),
+        line,
+        message,
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| err(None, format!("cannot read: {e}")))?;
+    let options = tobj::LoadOptions {
+        triangulate: true,
+        single_index: false,
+        ignore_points: true,
+        ignore_lines: true,
+    };
+    let (models, _materials) = tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| {
+        Err(tobj::LoadError::OpenFileFailed)
+    })
+    .map_err(|e| err(None, format!("not a valid OBJ file: {e}")))?;
+    let mut out = Vec::new();
+    let mut vertex_base = 0usize;
+    for model in &models {
+        let m = &model.mesh;
+        let positions: Vec<DVec3> = m
+            .positions
+            .chunks_exact(3)
+            .map(|p| DVec3::new(f64::from(p[0]), f64::from(p[1]), f64::from(p[2])))
+            .collect();
+        if let Some(bad) = positions.iter().position(|p| !p.is_finite()) {
+            let line = vertex_line(&text, vertex_base + bad);
+            return Err(err(
+                line,
+                format!(
+                    "vertex {} is not finite: {:?}",
+                    vertex_base + bad + 1,
+                    positions[bad]
+                ),
+            ));
+        }
+        for f in m.indices.chunks_exact(3) {
+            out.push([
+                positions[f[0] as usize],
+                positions[f[1] as usize],
+                positions[f[2] as usize],
+            ]);
+        }
+        vertex_base += positions.len();
+    }
+    if out.is_empty() {
+        return Err(err(None, "the file has no faces".into()));
+    }
+    Ok(out)
+}
+
+/// 1-based line of the `index`-th (0-based) `v` statement.
+fn vertex_line(text: &str, index: usize) -> Option<usize> {
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| {
+            let l = l.trim_start();
+            l.starts_with("v ") || l.starts_with("v\t")
+        })
+        .nth(index)
+        .map(|(i, _)| i + 1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write(name: &str, text: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("shutter-render-scene-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+
+    #[test]
+    fn nan_vertex_names_file_and_line() {
+        let p = write("nan.obj", "# a\nv 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
+        match load_obj_triangles(&p) {
+            Err(RenderError::Mesh {
+                path,
+                line,
+                message,
+            }) => {
+                assert_eq!(path, p);
+                assert_eq!(line, Some(4), "{message}");
+            }
+            other => panic!("expected a mesh error, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn no_faces_and_missing_file() {
+        let p = write("empty.obj", "v 0 0 0\n");
+        let e = load_obj_triangles(&p).unwrap_err().to_string();
+        assert!(e.contains("no faces") && e.contains("empty.obj"), "{e}");
+        let e = load_obj_triangles(Path::new("/nonexistent/x.obj"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("/nonexistent/x.obj"), "{e}");
+    }
+
+    #[test]
+    fn quad_triangulates_and_leaves_index_slots() {
+        let p = write(
+            "quad.obj",
+            "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n",
+        );
+        let tris = load_obj_triangles(&p).unwrap();
+        assert_eq!(tris.len(), 2);
+        let m = [Material {
+            albedo: DVec3::ONE,
+            emission: DVec3::ZERO,
+        }];
+        let s =
+            Scene::from_triangles(&tris, &[0, 0], &m, &Lighting::default(), DVec3::ZERO).unwrap();
+        assert_eq!(s.triangle_count(), 2);
+        let mut o = s.original.clone();
+        o.sort();
+        assert_eq!(o, vec![0, 1]);
+    }
+}

@@ -1,0 +1,171 @@
+// Shutter: structs, constants and bindings shared by every kernel.
+//
+// Host mirrors: crates/render/src/layout.rs (same field names, `_pad` fields, and a
+// size assertion each). The host concatenates common.wgsl, sampling.wgsl, camera.wgsl,
+// traverse.wgsl and shade.wgsl, in that order, into one module.
+
+// Workgroup size of the pixel kernel, set by the host (crates/render/src/gpu.rs).
+override WORKGROUP_X: u32 = 8u;
+override WORKGROUP_Y: u32 = 8u;
+// Workgroup size of the ray-list kernel.
+override TRACE_WORKGROUP: u32 = 64u;
+
+// A primitive id that means "no hit".
+const MISS: u32 = 0xffffffffu;
+// Set in a primitive id when a camera ray hit area light number (id & ~LIGHT_HIT_BIT).
+const LIGHT_HIT_BIT: u32 = 0x80000000u;
+// Depth of the traversal stack; obvhs's CwBvh::validate asserts the tree is shallower.
+const STACK_SIZE: u32 = 32u;
+// Most invocations in a workgroup (host: MAX_WORKGROUP_INVOCATIONS in gpu.rs).
+const MAX_WORKGROUP_INVOCATIONS: u32 = 64u;
+const WORKGROUP_STACK_ENTRIES: u32 = MAX_WORKGROUP_INVOCATIONS * STACK_SIZE;
+// obvhs's node test clamps the entry distance to this (cwbvh/node.rs EPSILON).
+const BOX_EPSILON: f32 = 0.0001;
+// |x| <= this is treated as zero when inverting a direction (obvhs ray.rs safe_inverse).
+const INVERSE_EPSILON: f32 = 1.1920929e-7;
+const PI: f32 = 3.14159265358979323846;
+const INFINITY: f32 = 3.40282347e+38;
+
+// FrameParams.mode
+const MODE_SHADE: u32 = 0u;
+const MODE_PRIMARY: u32 = 1u;
+
+// CameraParams.lookup
+const LOOKUP_NEAREST: u32 = 0u;
+const LOOKUP_LINEAR: u32 = 1u;
+const EXACT_MATRIX_LERP: u32 = 2u;
+const EXACT_LOOKAT_LERP: u32 = 3u;
+const EXACT_TRS_SLERP: u32 = 4u;
+
+// CameraParams.warp
+const WARP_LINEAR: u32 = 0u;
+const WARP_EASE_IN: u32 = 1u;
+const WARP_EASE_OUT: u32 = 2u;
+const WARP_SMOOTHSTEP: u32 = 3u;
+const WARP_BIAS: u32 = 4u;
+
+// One triangle in render space (camera-world: world minus the camera's mid-shutter eye),
+// stored as v0 and the edges e1 = v1 − v0, e2 = v2 − v0, in BVH leaf order.
+struct Triangle {
+    v0: vec3<f32>,
+    material: u32,
+    e1: vec3<f32>,
+    _pad0: u32,
+    e2: vec3<f32>,
+    _pad1: u32,
+}
+
+// Diffuse albedo and emitted radiance, linear RGB (w unused).
+struct Material {
+    albedo: vec4<f32>,
+    emission: vec4<f32>,
+}
+
+// A one-sided rectangle corner + a·edge_u + b·edge_v emitting toward `normal`.
+struct AreaLight {
+    corner: vec3<f32>,
+    area: f32,
+    edge_u: vec4<f32>,
+    edge_v: vec4<f32>,
+    normal: vec4<f32>,
+    emission: vec4<f32>,
+}
+
+// Per-frame constants.
+struct FrameParams {
+    width: u32,
+    height: u32,
+    seed: u32,
+    mode: u32,
+    node_count: u32,
+    light_count: u32,
+    sun_enabled: u32,
+    _pad0: u32,
+    sky: vec4<f32>,
+    // Unit direction toward the sun.
+    sun_direction: vec4<f32>,
+    sun_irradiance: vec4<f32>,
+}
+
+// How a ray gets its camera: the lookup, the shutter and its warp.
+struct CameraParams {
+    lookup: u32,
+    entry_count: u32,
+    key_count: u32,
+    warp: u32,
+    // Exponent of the bias warp: u^warp_exponent.
+    warp_exponent: f32,
+    open: f32,
+    close: f32,
+    aspect: f32,
+}
+
+// Table entry i at x_i = i / (N − 1) of the shutter.
+struct CameraEntry {
+    world_from_camera: mat4x4<f32>,
+    fov_deg: f32,
+    _pad0: f32,
+    _pad1: f32,
+    _pad2: f32,
+}
+
+// A key of the exact in-shader evaluation. `m` holds, by scheme:
+// matrix-lerp: world_from_camera; lookat-lerp: columns eye, look, up (w unused);
+// trs-slerp: columns 0..2 the stretch S, column 3 the translation T, and `rotation` R
+// as a quaternion (x, y, z, w) with signs flipped so consecutive keys have dot ≥ 0.
+struct ExactKey {
+    m: mat4x4<f32>,
+    rotation: vec4<f32>,
+    time: f32,
+    fov_deg: f32,
+    _pad0: f32,
+    _pad1: f32,
+}
+
+// One dispatch: a tile of the image and a sample index.
+struct PassParams {
+    tile_x: u32,
+    tile_y: u32,
+    tile_width: u32,
+    tile_height: u32,
+    sample_index: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+}
+
+// A ray of the ray-list kernel (render space). any_hit ≠ 0: shadow-ray query.
+struct TraceRay {
+    origin: vec3<f32>,
+    tmax: f32,
+    direction: vec3<f32>,
+    any_hit: u32,
+}
+
+// Its result: the hit triangle's slot (MISS if none) and distance.
+struct TraceHit {
+    primitive: u32,
+    t: f32,
+    _pad0: u32,
+    _pad1: u32,
+}
+
+// Scene: one update per scene.
+@group(0) @binding(0) var<storage, read> nodes: array<vec4<u32>>;
+@group(0) @binding(1) var<storage, read> triangles: array<Triangle>;
+@group(0) @binding(2) var<storage, read> materials: array<Material>;
+@group(0) @binding(3) var<storage, read> lights: array<AreaLight>;
+// Frame: camera and settings.
+@group(1) @binding(0) var<uniform> frame: FrameParams;
+@group(1) @binding(1) var<uniform> camera: CameraParams;
+@group(1) @binding(2) var<storage, read> camera_entries: array<CameraEntry>;
+@group(1) @binding(3) var<storage, read> camera_keys: array<ExactKey>;
+// Pass: one dispatch (dynamic offset into the pass table) and the tile's accumulators.
+@group(2) @binding(0) var<uniform> pass_params: PassParams;
+// rgb: sum of samples; w: distance of sample 0's hit (INFINITY on a miss).
+@group(2) @binding(1) var<storage, read_write> accum: array<vec4<f32>>;
+// Primitive slot hit by sample 0 (MISS, or LIGHT_HIT_BIT | light).
+@group(2) @binding(2) var<storage, read_write> first_hit: array<u32>;
+// Ray list (tests and benchmarks).
+@group(3) @binding(0) var<storage, read> trace_rays_in: array<TraceRay>;
+@group(3) @binding(1) var<storage, read_write> trace_hits_out: array<TraceHit>;

@@ -1,0 +1,196 @@
+// Closest-hit and any-hit traversal of obvhs's compressed wide BVH8 (Ylitie et al. 2017,
+// "Efficient incoherent ray traversal on GPUs through compressed wide BVHs"), following
+// obvhs 0.4 cwbvh/traverse_macro.rs and CwBvhNode::intersect_ray step for step.
+//
+// A node is 80 bytes, read as 5 vec4<u32>:
+//   q0: p.xyz (f32 bits), w = e[0] | e[1] << 8 | e[2] << 16 | imask << 24
+//   q1: child_base_idx, primitive_base_idx, child_meta[0..4], child_meta[4..8]
+//   q2: child_min_x[0..4], child_min_x[4..8], child_max_x[0..4], child_max_x[4..8]
+//   q3, q4: the same for y and z.
+
+struct Hit {
+    t: f32,
+    primitive: u32,
+}
+
+// A ray with its precomputed inverse direction and octant.
+struct TraversalRay {
+    origin: vec3<f32>,
+    direction: vec3<f32>,
+    inv_direction: vec3<f32>,
+    // ray_get_octant_inv4: 0x04040404 if x ≥ 0, | 0x02020202 if y ≥ 0, | 0x01010101 if z ≥ 0.
+    oct_inv4: u32,
+}
+
+// obvhs safe_inverse, with the sign taken from the sign bit (WGSL's sign(0.0) is 0, Rust's
+// signum(0.0) is 1). Callers pass directions whose zero components are +0.0.
+fn safe_inverse(x: f32) -> f32 {
+    if abs(x) <= INVERSE_EPSILON {
+        return select(1.0, -1.0, (bitcast<u32>(x) & 0x80000000u) != 0u) / INVERSE_EPSILON;
+    }
+    return 1.0 / x;
+}
+
+fn make_traversal_ray(origin: vec3<f32>, direction: vec3<f32>) -> TraversalRay {
+    // −0.0 → +0.0, so that the octant (d < 0) and the inverse's sign agree.
+    let d = select(direction, vec3<f32>(0.0), direction == vec3<f32>(0.0));
+    let inv = vec3<f32>(safe_inverse(d.x), safe_inverse(d.y), safe_inverse(d.z));
+    let oct = select(0x04040404u, 0u, d.x < 0.0) | select(0x02020202u, 0u, d.y < 0.0)
+        | select(0x01010101u, 0u, d.z < 0.0);
+    return TraversalRay(origin, d, inv, oct);
+}
+
+// Four children of a node (one word of each byte array): their contribution to the hit
+// mask. No dynamic indexing: llvmpipe turns dynamically indexed vectors into scratch memory.
+fn intersect_children4(
+    meta_word: u32, lo_x: u32, hi_x: u32, lo_y: u32, hi_y: u32, lo_z: u32, hi_z: u32,
+    adj_inv: vec3<f32>, adj_origin: vec3<f32>, neg: vec3<bool>, oct: u32, tmax: f32,
+) -> u32 {
+    // Near and far planes per axis: swapped where the direction is negative.
+    let nx = select(lo_x, hi_x, neg.x);
+    let fx = select(hi_x, lo_x, neg.x);
+    let ny = select(lo_y, hi_y, neg.y);
+    let fy = select(hi_y, lo_y, neg.y);
+    let nz = select(lo_z, hi_z, neg.z);
+    let fz = select(hi_z, lo_z, neg.z);
+    var mask = 0u;
+    for (var b = 0u; b < 32u; b += 8u) {
+        let meta_byte = (meta_word >> b) & 0xffu;
+        let near = vec3<f32>(f32((nx >> b) & 0xffu), f32((ny >> b) & 0xffu), f32((nz >> b) & 0xffu));
+        let far = vec3<f32>(f32((fx >> b) & 0xffu), f32((fy >> b) & 0xffu), f32((fz >> b) & 0xffu));
+        let tmin3 = near * adj_inv + adj_origin;
+        let tmax3 = far * adj_inv + adj_origin;
+        let t_enter = max(max(max(tmin3.x, tmin3.y), tmin3.z), BOX_EPSILON);
+        let t_exit = min(min(min(tmax3.x, tmax3.y), tmax3.z), tmax);
+        let is_inner = (meta_byte & (meta_byte << 1u) & 0x10u) != 0u;
+        let bit_index = (meta_byte ^ select(0u, oct, is_inner)) & 0x1fu;
+        let child_bits = (meta_byte >> 5u) & 7u;
+        // An empty slot (meta 0) has no child bits and adds nothing.
+        mask |= select(0u, child_bits << bit_index, t_enter <= t_exit);
+    }
+    return mask;
+}
+
+// CwBvhNode::intersect_ray: the hit mask of a node's children. High byte: internal
+// children by traversal priority (bit 24 + (slot ^ octant)); low 24 bits: the leaves'
+// primitives, unary-coded from their offsets. Returns (hit mask, child_base_idx,
+// primitive_base_idx, imask).
+fn intersect_node(index: u32, ray: TraversalRay, tmax: f32) -> vec4<u32> {
+    let base = index * 5u;
+    let q0 = nodes[base];
+    let q1 = nodes[base + 1u];
+    let q2 = nodes[base + 2u];
+    let q3 = nodes[base + 3u];
+    let q4 = nodes[base + 4u];
+    let p = bitcast<vec3<f32>>(q0.xyz);
+    let extent = vec3<f32>(
+        bitcast<f32>((q0.w & 0xffu) << 23u),
+        bitcast<f32>(((q0.w >> 8u) & 0xffu) << 23u),
+        bitcast<f32>(((q0.w >> 16u) & 0xffu) << 23u),
+    );
+    let adj_inv = extent * ray.inv_direction;
+    let adj_origin = (p - ray.origin) * ray.inv_direction;
+    let oct = ray.oct_inv4 & 0xffu;
+    let neg = ray.direction < vec3<f32>(0.0);
+    var hit_mask = 0u;
+    for (var half = 0u; half < 2u; half += 1u) {
+        let h = half == 1u;
+        hit_mask |= intersect_children4(
+            select(q1.z, q1.w, h), select(q2.x, q2.y, h), select(q2.z, q2.w, h), select(q3.x, q3.y, h),
+            select(q3.z, q3.w, h), select(q4.x, q4.y, h), select(q4.z, q4.w, h), adj_inv, adj_origin, neg, oct, tmax);
+    }
+    return vec4<u32>(hit_mask, q1.x, q1.y, q0.w >> 24u);
+}
+
+// Möller–Trumbore (1997); the distance if tmin < t < tmax, else INFINITY.
+// CPU twin: crates/render/src/cpu.rs intersect_triangle.
+fn intersect_triangle(tri: Triangle, ray: TraversalRay, tmax: f32) -> f32 {
+    let pvec = cross(ray.direction, tri.e2);
+    let det = dot(tri.e1, pvec);
+    if det == 0.0 {
+        return INFINITY;
+    }
+    let inv_det = 1.0 / det;
+    let tvec = ray.origin - tri.v0;
+    let u = dot(tvec, pvec) * inv_det;
+    if u < 0.0 || u > 1.0 {
+        return INFINITY;
+    }
+    let qvec = cross(tvec, tri.e1);
+    let v = dot(ray.direction, qvec) * inv_det;
+    if v < 0.0 || u + v > 1.0 {
+        return INFINITY;
+    }
+    let t = dot(tri.e2, qvec) * inv_det;
+    if t > 0.0 && t < tmax {
+        return t;
+    }
+    return INFINITY;
+}
+
+// Traverse for the closest hit (any_hit = false) or for any hit before tmax (any_hit = true).
+// The traversal stacks of a workgroup (≤ MAX_WORKGROUP_INVOCATIONS invocations), one
+// STACK_SIZE slice per invocation. On llvmpipe this is about 13% faster than a private
+// array (measured with the throughput example): private arrays with per-lane indices
+// become scattered scratch accesses.
+var<workgroup> wg_stack: array<vec2<u32>, WORKGROUP_STACK_ENTRIES>;
+// The invocation's slice: local_invocation_index, set by each entry point.
+var<private> lane: u32;
+
+fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool) -> Hit {
+    // An empty scene is one all-zero node: no child is ever hit.
+    var hit = Hit(tmax_in, MISS);
+    let stack_base = lane * STACK_SIZE;
+    var stack_len = 0u;
+    var current_group = vec2<u32>(0u, 0x80000000u);
+    var primitive_group = vec2<u32>(0u, 0u);
+    loop {
+        // While the primitive group is not empty
+        while primitive_group.y != 0u {
+            let local = firstLeadingBit(primitive_group.y);
+            primitive_group.y &= ~(1u << local);
+            let id = primitive_group.x + local;
+            let t = intersect_triangle(triangles[id], ray, hit.t);
+            if t < hit.t {
+                hit.t = t;
+                hit.primitive = id;
+                if any_hit {
+                    return hit;
+                }
+            }
+        }
+        primitive_group = vec2<u32>(0u, 0u);
+
+        // If there are remaining nodes in the current group to check
+        if (current_group.y & 0xff000000u) != 0u {
+            let hits_imask = current_group.y;
+            let child_index_offset = firstLeadingBit(hits_imask);
+            let child_index_base = current_group.x;
+            current_group.y &= ~(1u << child_index_offset);
+            // (obvhs trees are shallower than STACK_SIZE; the guard keeps a malformed one
+            // from writing into the next invocation's stack.)
+            if (current_group.y & 0xff000000u) != 0u && stack_len < STACK_SIZE {
+                wg_stack[stack_base + stack_len] = current_group;
+                stack_len += 1u;
+            }
+            let slot_index = (child_index_offset - 24u) ^ (ray.oct_inv4 & 0xffu);
+            let relative_index = countOneBits(hits_imask & ~(0xffffffffu << slot_index));
+            let child = child_index_base + relative_index;
+            let node = intersect_node(child, ray, hit.t);
+            current_group = vec2<u32>(node.y, (node.x & 0xff000000u) | node.w);
+            primitive_group = vec2<u32>(node.z, node.x & 0x00ffffffu);
+        } else {
+            current_group = vec2<u32>(0u, 0u);
+        }
+
+        // Nothing left in the current group: pop; an empty stack ends traversal.
+        if primitive_group.y == 0u && (current_group.y & 0xff000000u) == 0u {
+            if stack_len == 0u {
+                break;
+            }
+            stack_len -= 1u;
+            current_group = wg_stack[stack_base + stack_len];
+        }
+    }
+    return hit;
+}
