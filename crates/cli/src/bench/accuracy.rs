@@ -65,6 +65,8 @@ pub struct Skip {
     pub path: &'static str,
     /// What was skipped.
     pub what: String,
+    /// For an auto table: its budget (pixels) and image.
+    pub budget: Option<(f64, String)>,
     /// Why.
     pub reason: String,
 }
@@ -94,7 +96,7 @@ pub fn table_times(n: usize, per: usize, max_intervals: usize) -> Vec<f64> {
         push_interval(i);
         i += stride;
     }
-    if (intervals - 1) % stride != 0 {
+    if !(intervals - 1).is_multiple_of(stride) {
         push_interval(intervals - 1);
     }
     xs.push(1.0);
@@ -196,6 +198,7 @@ fn one(cfg: &SweepConfig, scheme: Scheme, bp: &BenchPath, sweep: &Mutex<Sweep>) 
                 scheme,
                 path: bp.name,
                 what: "every evaluator".into(),
+                budget: None,
                 reason: format!("CameraPath::new refused the keys: {e}"),
             });
             return;
@@ -220,6 +223,7 @@ fn one(cfg: &SweepConfig, scheme: Scheme, bp: &BenchPath, sweep: &Mutex<Sweep>) 
             scheme,
             path: bp.name,
             what: "exact-f32".into(),
+            budget: None,
             reason: "the shader evaluates only matrix-lerp, lookat-lerp and trs-slerp per ray"
                 .into(),
         }),
@@ -273,6 +277,7 @@ fn one(cfg: &SweepConfig, scheme: Scheme, bp: &BenchPath, sweep: &Mutex<Sweep>) 
                         scheme,
                         path: bp.name,
                         what: format!("{name} for {budget_px} px at {}", grid.label()),
+                        budget: Some((budget_px, grid.label())),
                         reason: e,
                     }),
                 }
@@ -322,4 +327,29 @@ pub fn run(cfg: &SweepConfig, paths: &[BenchPath], threads: usize) -> Sweep {
     };
     s.rows.sort_by_key(|r| order(r));
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::table_times;
+
+    #[test]
+    fn table_times_cover_every_interval_and_both_ends() {
+        let xs = table_times(5, 4, 100);
+        assert_eq!(xs.len(), 4 * 4 + 1);
+        assert_eq!(xs[0], 0.0);
+        assert_eq!(*xs.last().unwrap(), 1.0);
+        assert!(xs.windows(2).all(|w| w[0] < w[1]));
+        // Capped: every k-th interval, and the last one.
+        let xs = table_times(1001, 2, 100);
+        assert_eq!(
+            xs.len(),
+            2 * (100 + 1) + 1,
+            "100 strided intervals and the last"
+        );
+        assert!(
+            xs.iter().any(|&x| (x - 999.0 / 1000.0).abs() < 1e-12),
+            "the last interval is measured"
+        );
+    }
 }

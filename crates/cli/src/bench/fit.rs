@@ -27,3 +27,19 @@ pub fn local_slopes(points: &[(f64, f64)]) -> Vec<f64> {
         .map(|w| ((w[1].1 / w[0].1).ln()) / ((w[1].0 / w[0].0).ln()))
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slopes_of_power_laws() {
+        let p: Vec<(f64, f64)> = [1.0, 2.0, 4.0, 10.0]
+            .iter()
+            .map(|&x: &f64| (x, 3.0 * x.powi(2)))
+            .collect();
+        assert!((log_log_slope(&p).unwrap() - 2.0).abs() < 1e-12);
+        assert!(local_slopes(&p).iter().all(|s| (s - 2.0).abs() < 1e-12));
+        assert_eq!(log_log_slope(&[(1.0, 1.0)]), None);
+    }
+}

@@ -2,9 +2,11 @@
 //! error of tables against a many-sample `exact` render, and how render time grows
 //! with triangles, pixels and samples (with the BVH build time beside it).
 //!
-//! Every figure is a wall-clock time of `GpuRenderer::render_prepared` (upload of the
-//! frame's camera, every pass, readback) on an already uploaded scene, the median of
-//! interleaved repeats, so the modes compared share the machine's state.
+//! Every figure is a time of `GpuRenderer::render_prepared` (upload of the frame's
+//! camera, every pass, readback) on an already uploaded scene, repeated: wall time,
+//! and the CPU time of this process (on lavapipe, the kernels' own work). Modes that
+//! are compared are interleaved in rounds and compared within a round, so they share
+//! the machine's state.
 
 use std::path::Path;
 use std::time::Instant;
@@ -34,6 +36,9 @@ pub struct GpuBench {
     pub device_name: String,
     /// The driver's own description.
     pub driver: String,
+    /// The adapter runs on the CPU (lavapipe): the CPU time of this process's threads
+    /// is then the work a frame took, which other work on the machine does not inflate.
+    pub cpu_adapter: bool,
 }
 
 impl GpuBench {
@@ -53,11 +58,13 @@ impl GpuBench {
         let i = &gpu.adapter_info;
         let device_name = format!("{} ({:?}, {:?})", i.name, i.backend, i.device_type);
         let driver = format!("{} {}", i.driver, i.driver_info).trim().to_string();
+        let cpu_adapter = format!("{:?}", i.device_type) == "Cpu";
         Ok(GpuBench {
             gpu,
             renderer,
             device_name,
             driver,
+            cpu_adapter,
         })
     }
 
@@ -86,7 +93,8 @@ impl GpuBench {
         camera: &FrameCamera,
         settings: &RenderSettings,
         mode: u32,
-    ) -> Result<(f64, Image)> {
+    ) -> Result<(Frame, Image)> {
+        let cpu = process_cpu_seconds();
         let start = Instant::now();
         let image = self.renderer.render_prepared(
             &self.gpu.device,
@@ -98,8 +106,49 @@ impl GpuBench {
             mode,
             &mut |_, _| {},
         )?;
-        Ok((start.elapsed().as_secs_f64(), image))
+        let wall_ms = start.elapsed().as_secs_f64() * 1e3;
+        let cpu_ms = match (cpu, process_cpu_seconds()) {
+            (Some(a), Some(b)) => Some((b - a) * 1e3),
+            _ => None,
+        };
+        Ok((Frame { wall_ms, cpu_ms }, image))
     }
+}
+
+/// The cost of one frame.
+#[derive(Clone, Copy, Debug)]
+pub struct Frame {
+    /// Wall time, ms.
+    pub wall_ms: f64,
+    /// CPU time of this process (all its threads), ms. On a CPU adapter (lavapipe) the
+    /// kernels run on this process's threads, so this is the work the frame took,
+    /// whatever else the machine was doing.
+    pub cpu_ms: Option<f64>,
+}
+
+/// CPU time this process (every thread) has used, seconds.
+fn process_cpu_seconds() -> Option<f64> {
+    #[cfg(unix)]
+    {
+        let mut ts = libc::timespec {
+            tv_sec: 0,
+            tv_nsec: 0,
+        };
+        // SAFETY: clock_gettime writes one timespec through a pointer to a live local.
+        let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+        (rc == 0).then_some(ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
+    }
+    #[cfg(not(unix))]
+    {
+        None
+    }
+}
+
+/// Statistics of the frames' wall times and (where known) CPU times.
+fn frame_stats(frames: &[Frame]) -> (Stat, Option<Stat>) {
+    let wall: Vec<f64> = frames.iter().map(|f| f.wall_ms).collect();
+    let cpu: Option<Vec<f64>> = frames.iter().map(|f| f.cpu_ms).collect();
+    (Stat::of(&wall), cpu.map(|c| Stat::of(&c)))
 }
 
 /// Median of a sample (sorted copy).
@@ -148,21 +197,118 @@ pub fn subject_scene(assets: &Path) -> Result<(SceneDesc, Scene)> {
 // ---------------------------------------------------------------------------------
 // The camera lookup's share of frame time.
 
+/// Fastest, median and slowest of repeated timings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stat {
+    /// Fastest: the estimate least disturbed by other work on the machine.
+    pub min: f64,
+    /// Median.
+    pub median: f64,
+    /// Slowest.
+    pub max: f64,
+}
+
+impl Stat {
+    /// The statistics of a sample (NaN for an empty one).
+    pub fn of(v: &[f64]) -> Stat {
+        Stat {
+            min: v.iter().copied().fold(f64::INFINITY, f64::min),
+            median: median(v),
+            max: v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        }
+    }
+}
+
+/// First quartile, median and third quartile.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quartiles {
+    /// 25th percentile.
+    pub q25: f64,
+    /// Median.
+    pub median: f64,
+    /// 75th percentile.
+    pub q75: f64,
+}
+
+impl Quartiles {
+    /// Quartiles of a sample (nearest rank; NaN for an empty one).
+    pub fn of(v: &[f64]) -> Quartiles {
+        let mut s = v.to_vec();
+        s.sort_by(f64::total_cmp);
+        let at = |q: f64| {
+            if s.is_empty() {
+                f64::NAN
+            } else {
+                s[((s.len() - 1) as f64 * q).round() as usize]
+            }
+        };
+        Quartiles {
+            q25: at(0.25),
+            median: at(0.5),
+            q75: at(0.75),
+        }
+    }
+
+    /// Quartiles of the per-round ratios a[i] / b[i]: two modes timed in the same
+    /// round saw the same state of the machine, so their ratio cancels what drifts
+    /// slower than a round.
+    pub fn paired(a: &[f64], b: &[f64]) -> Quartiles {
+        let r: Vec<f64> = a.iter().zip(b).map(|(x, y)| x / y).collect();
+        Quartiles::of(&r)
+    }
+
+    /// Half the interquartile range relative to the median.
+    pub fn spread(&self) -> f64 {
+        0.5 * (self.q75 - self.q25) / self.median
+    }
+}
+
 /// One camera mode of the lookup-cost measurement.
 #[derive(Clone, Debug)]
 pub struct LookupCost {
-    /// `static`, `nearest`, `linear`, `exact trs-slerp`, …
+    /// The scene and kernel: `subject, primary rays`, `subject, direct lighting`, `sky
+    /// only (every ray misses), primary rays`.
+    pub setup: &'static str,
+    /// `static (1 entry)`, `nearest, N = 64`, `linear, N = 64`, `exact trs-slerp`, …
     pub mode: String,
-    /// Kernel: `primary` (primary rays only) or `shade` (direct lighting).
-    pub kernel: &'static str,
-    /// Median frame time, milliseconds.
-    pub median_ms: f64,
-    /// Fastest and slowest repeat, milliseconds.
-    pub min_ms: f64,
-    /// Slowest repeat.
-    pub max_ms: f64,
-    /// Median / the static camera's median.
-    pub ratio: f64,
+    /// Wall time of a frame, milliseconds.
+    pub ms: Stat,
+    /// CPU time of a frame (this process, every thread), milliseconds.
+    pub cpu_ms: Option<Stat>,
+    /// Wall time of this mode's frame in each round, milliseconds, in round order.
+    pub rounds_ms: Vec<f64>,
+    /// This mode's frame over the static camera's frame of the same round, over the
+    /// rounds.
+    pub ratio: Quartiles,
+}
+
+impl LookupCost {
+    /// How far the fastest frame can be trusted: (third fastest − fastest) / fastest.
+    pub fn fastest_resolution(&self) -> f64 {
+        let mut s = self.rounds_ms.clone();
+        s.sort_by(f64::total_cmp);
+        match s.as_slice() {
+            [a, _, c, ..] => (c - a) / a,
+            [a, b] => (b - a) / a,
+            _ => 0.0,
+        }
+    }
+}
+
+/// A mode's cost relative to the static camera of its setup, and the noise of that
+/// figure: the fastest frame over the static camera's fastest (a quiet machine), or the
+/// median of the per-round ratios (`paired`, a busy one).
+pub fn lookup_ratio(all: &[LookupCost], x: &LookupCost, paired: bool) -> (f64, f64) {
+    let base = all
+        .iter()
+        .find(|b| b.setup == x.setup && b.mode.starts_with("static"));
+    match base {
+        Some(b) if !paired => (
+            x.ms.min / b.ms.min,
+            x.fastest_resolution().max(b.fastest_resolution()),
+        ),
+        _ => (x.ratio.median, x.ratio.spread()),
+    }
 }
 
 /// Settings of the lookup-cost measurement.
@@ -180,16 +326,37 @@ pub struct LookupConfig {
     pub table_n: usize,
 }
 
+/// A scene whose one triangle lies behind the camera of `path`: every camera ray
+/// misses, so a frame is ray generation, the camera lookup and one root test.
+fn sky_only_scene(path: &BenchPath) -> Result<Scene> {
+    let eye = match path.keys[0].pose {
+        Pose::LookAt(l) => l.eye,
+        Pose::Matrix(m) => m.w_axis.truncate(),
+    };
+    let behind = eye + DVec3::new(0.0, 0.0, 100.0);
+    let tri = [behind, behind + DVec3::X, behind + DVec3::Y];
+    Ok(Scene::from_triangles(
+        &[tri],
+        &[0],
+        &[material()],
+        &lighting(),
+        eye,
+    )?)
+}
+
 /// Render the same scene through a static camera and through a near-identity path
 /// (1e-6 rad: the same rays, to a millionth of a pixel) looked up by `nearest`,
-/// `linear` and `exact`, interleaved, so the differences are the lookup's cost alone.
+/// `linear` and `exact`, interleaved (the order reversed every other round), so the
+/// differences are the lookup's cost alone. Three setups: the subject scene with
+/// primary rays and with direct lighting, and a scene every ray misses (the largest
+/// share the lookup can take).
 pub fn lookup_cost(
     g: &GpuBench,
-    scene: &Scene,
+    subject: &Scene,
     path: &BenchPath,
     cfg: LookupConfig,
 ) -> Result<Vec<LookupCost>> {
-    let prepared = g.prepare(scene).map_err(|e| anyhow!(e))?;
+    let sky = sky_only_scene(path)?;
     let (w, h) = (cfg.width, cfg.height);
     let still = vec![
         path.keys[0],
@@ -231,49 +398,54 @@ pub fn lookup_cost(
         spp: cfg.spp,
         seed: 1,
     };
+    let tiny = RenderSettings {
+        width: 1,
+        height: 1,
+        spp: 1,
+        seed: 1,
+    };
     let mut out = Vec::new();
-    for (kernel, mode) in [("primary", MODE_PRIMARY), ("shade", MODE_SHADE)] {
+    let setups: [(&'static str, &Scene, u32); 3] = [
+        ("subject, primary rays", subject, MODE_PRIMARY),
+        ("subject, direct lighting", subject, MODE_SHADE),
+        (
+            "sky only (every ray misses), primary rays",
+            &sky,
+            MODE_PRIMARY,
+        ),
+    ];
+    for (setup, scene, mode) in setups {
+        let prepared = g.prepare(scene).map_err(|e| anyhow!(e))?;
         // Warm-up: one frame of each mode.
         for (_, cam) in &modes {
             g.render(scene, &prepared, cam, &settings, mode)?;
         }
-        let mut times = vec![Vec::new(); modes.len()];
-        for _ in 0..cfg.repeats.max(1) {
-            for (i, (_, cam)) in modes.iter().enumerate() {
-                times[i].push(g.render(scene, &prepared, cam, &settings, mode)?.0 * 1e3);
+        let mut times: Vec<Vec<Frame>> = vec![Vec::new(); modes.len() + 1];
+        for round in 0..cfg.repeats.max(1) {
+            let mut order: Vec<usize> = (0..modes.len()).collect();
+            if round % 2 == 1 {
+                order.reverse();
             }
+            for i in order {
+                times[i].push(g.render(scene, &prepared, &modes[i].1, &settings, mode)?.0);
+            }
+            // The fixed cost of one call: a 1×1 frame of the static camera.
+            times[modes.len()].push(g.render(scene, &prepared, &modes[0].1, &tiny, mode)?.0);
         }
-        // The fixed cost of one call: a 1×1 frame of the static camera.
-        let tiny = RenderSettings {
-            width: 1,
-            height: 1,
-            spp: 1,
-            seed: 1,
-        };
-        let fixed: Vec<f64> = (0..cfg.repeats.max(1))
-            .map(|_| {
-                g.render(scene, &prepared, &modes[0].1, &tiny, mode)
-                    .map(|r| r.0 * 1e3)
-            })
-            .collect::<Result<_>>()?;
-        let base = median(&times[0]);
-        let named = modes
-            .iter()
-            .map(|m| m.0.clone())
-            .zip(&times)
-            .chain(std::iter::once((
-                "1×1 frame (fixed cost of a call)".to_string(),
-                &fixed,
-            )));
-        for (name, t) in named {
-            let m = median(t);
+        let base: Vec<f64> = times[0].iter().map(|f| f.wall_ms).collect();
+        let names = modes.iter().map(|m| m.0.clone()).chain(std::iter::once(
+            "1×1 frame (fixed cost of a call)".to_string(),
+        ));
+        for (name, t) in names.zip(&times) {
+            let (ms, cpu_ms) = frame_stats(t);
+            let rounds_ms: Vec<f64> = t.iter().map(|f| f.wall_ms).collect();
             out.push(LookupCost {
+                setup,
                 mode: name,
-                kernel,
-                median_ms: m,
-                min_ms: t.iter().copied().fold(f64::INFINITY, f64::min),
-                max_ms: t.iter().copied().fold(0.0, f64::max),
-                ratio: m / base,
+                ms,
+                cpu_ms,
+                ratio: Quartiles::paired(&rounds_ms, &base),
+                rounds_ms,
             });
         }
     }
@@ -500,13 +672,17 @@ pub struct MeshScale {
     /// BVH nodes.
     pub nodes: usize,
     /// Wall time of the CWBVH build (obvhs, the renderer's preset), ms.
-    pub build_ms: f64,
-    /// Upload of the scene's buffers, ms.
+    pub build_ms: Stat,
+    /// Upload of the scene's buffers and a first 1×1 frame, ms.
     pub upload_ms: Option<f64>,
-    /// Median frame time, primary rays only, ms.
-    pub primary_ms: Option<f64>,
-    /// Median frame time, direct lighting, ms.
-    pub shade_ms: Option<f64>,
+    /// Frame time, primary rays only, ms.
+    pub primary_ms: Option<Stat>,
+    /// Frame time, direct lighting, ms.
+    pub shade_ms: Option<Stat>,
+    /// CPU time of a primary-ray frame (this process), ms.
+    pub primary_cpu_ms: Option<Stat>,
+    /// CPU time of a shaded frame, ms.
+    pub shade_cpu_ms: Option<Stat>,
     /// Why it was not rendered.
     pub skipped: Option<String>,
 }
@@ -522,8 +698,10 @@ pub struct ScaleConfig {
     pub primary: RenderSettings,
     /// Frame and samples of the triangle sweep (shading kernel).
     pub shade: RenderSettings,
-    /// Repeats.
+    /// Repeats of each frame.
     pub repeats: usize,
+    /// Builds of each BVH below a million triangles (one above).
+    pub build_repeats: usize,
     /// Image sizes of the image-size sweep.
     pub sizes: Vec<(u32, u32)>,
     /// Samples per pixel of the image-size sweep.
@@ -636,16 +814,29 @@ fn one_mesh(
         Pose::LookAt(l) => l.eye,
         Pose::Matrix(m) => m.w_axis.truncate(),
     };
-    let scene = Scene::from_triangles(tris, &materials, &[material()], &lighting(), eye)?;
+    let build = || Scene::from_triangles(tris, &materials, &[material()], &lighting(), eye);
+    let scene = build()?;
+    let mut builds = vec![scene.build_time().as_secs_f64() * 1e3];
+    // Large builds take seconds each: two of them are enough to see the noise.
+    let repeats = if tris.len() < 1_000_000 {
+        cfg.build_repeats
+    } else {
+        cfg.build_repeats.min(2)
+    };
+    for _ in 1..repeats {
+        builds.push(build()?.build_time().as_secs_f64() * 1e3);
+    }
     let mut row = MeshScale {
         name,
         kind,
         triangles: scene.triangle_count(),
         nodes: scene.node_count(),
-        build_ms: scene.build_time().as_secs_f64() * 1e3,
+        build_ms: Stat::of(&builds),
         upload_ms: None,
         primary_ms: None,
         shade_ms: None,
+        primary_cpu_ms: None,
+        shade_cpu_ms: None,
         skipped: None,
     };
     let start = Instant::now();
@@ -690,17 +881,19 @@ fn one_mesh(
     for _ in 0..cfg.repeats.max(1) {
         p.push(
             g.render(&scene, &prepared, &cam, &cfg.primary, MODE_PRIMARY)?
-                .0
-                * 1e3,
+                .0,
         );
         s.push(
             g.render(&scene, &prepared, &shade_cam, &cfg.shade, MODE_SHADE)?
-                .0
-                * 1e3,
+                .0,
         );
     }
-    row.primary_ms = Some(median(&p));
-    row.shade_ms = Some(median(&s));
+    let (p, p_cpu) = frame_stats(&p);
+    let (s, s_cpu) = frame_stats(&s);
+    row.primary_ms = Some(p);
+    row.shade_ms = Some(s);
+    row.primary_cpu_ms = p_cpu;
+    row.shade_cpu_ms = s_cpu;
     Ok(row)
 }
 
@@ -750,8 +943,10 @@ pub struct FramePoint {
     pub spp: u32,
     /// Kernel.
     pub kernel: &'static str,
-    /// Median frame time, ms.
-    pub median_ms: f64,
+    /// Wall time of a frame, ms.
+    pub ms: Stat,
+    /// CPU time of a frame (this process), ms.
+    pub cpu_ms: Option<Stat>,
 }
 
 impl FramePoint {
@@ -759,6 +954,17 @@ impl FramePoint {
     pub fn samples(&self) -> f64 {
         f64::from(self.width) * f64::from(self.height) * f64::from(self.spp)
     }
+}
+
+/// The image-size and sample sweeps.
+#[derive(Clone, Debug)]
+pub struct FrameSweeps {
+    /// The mesh of the image-size sweep.
+    pub mesh: String,
+    /// Image-size sweep.
+    pub sizes: Vec<FramePoint>,
+    /// Sample sweep.
+    pub spps: Vec<FramePoint>,
 }
 
 /// Render time against image size (primary rays, the 203k-triangle dragon, or the
@@ -770,7 +976,7 @@ pub fn frame_sweeps(
     subject: &Scene,
     orbit: &BenchPath,
     cfg: &ScaleConfig,
-) -> Result<(String, Vec<FramePoint>, Vec<FramePoint>)> {
+) -> Result<FrameSweeps> {
     let mesh_name = cfg.meshes.last().copied().unwrap_or("dragon_res2.obj");
     let tris = read_obj(&assets.join("meshes").join(mesh_name))?;
     let (lo, hi) = bounds(&tris);
@@ -799,18 +1005,20 @@ pub fn frame_sweeps(
             seed: 1,
         };
         g.render(&scene, &prepared, &cam, &settings, MODE_PRIMARY)?;
-        let t: Vec<f64> = (0..cfg.repeats.max(1))
+        let t: Vec<Frame> = (0..cfg.repeats.max(1))
             .map(|_| {
                 g.render(&scene, &prepared, &cam, &settings, MODE_PRIMARY)
-                    .map(|r| r.0 * 1e3)
+                    .map(|r| r.0)
             })
             .collect::<Result<_>>()?;
+        let (ms, cpu_ms) = frame_stats(&t);
         sizes.push(FramePoint {
             width: w,
             height: h,
             spp: cfg.sizes_spp,
             kernel: "primary",
-            median_ms: median(&t),
+            ms,
+            cpu_ms,
         });
     }
     drop(prepared);
@@ -833,19 +1041,25 @@ pub fn frame_sweeps(
             seed: 1,
         };
         g.render(subject, &prepared, &cam, &settings, MODE_SHADE)?;
-        let t: Vec<f64> = (0..cfg.repeats.max(1))
+        let t: Vec<Frame> = (0..cfg.repeats.max(1))
             .map(|_| {
                 g.render(subject, &prepared, &cam, &settings, MODE_SHADE)
-                    .map(|r| r.0 * 1e3)
+                    .map(|r| r.0)
             })
             .collect::<Result<_>>()?;
+        let (ms, cpu_ms) = frame_stats(&t);
         spps.push(FramePoint {
             width: w,
             height: h,
             spp,
             kernel: "shade",
-            median_ms: median(&t),
+            ms,
+            cpu_ms,
         });
     }
-    Ok((mesh_name.trim_end_matches(".obj").to_string(), sizes, spps))
+    Ok(FrameSweeps {
+        mesh: mesh_name.trim_end_matches(".obj").to_string(),
+        sizes,
+        spps,
+    })
 }

@@ -41,3 +41,26 @@ pub fn torus_segments(triangles: usize) -> (usize, usize) {
     let u = (quads as f64 / v as f64).round() as usize;
     (u.max(3), v)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn torus_has_the_asked_triangle_count() {
+        for n in [10_000, 31_600, 1_000_000] {
+            let (u, v) = torus_segments(n);
+            let got = 2 * u * v;
+            assert!(
+                (got as f64 / n as f64 - 1.0).abs() < 0.01,
+                "{n}: {u}×{v} gives {got}"
+            );
+        }
+        let t = bumpy_torus(20, 10);
+        assert_eq!(t.len(), 400);
+        assert!(t
+            .iter()
+            .flatten()
+            .all(|p| p.is_finite() && p.length() < 1.5));
+    }
+}

@@ -44,9 +44,11 @@ use metric::ImageGrid;
 /// `shutter bench`.
 #[derive(Args, Debug)]
 pub struct BenchArgs {
-    /// Folder for the CSV, Markdown and SVG outputs (created if missing).
-    #[arg(short, long, default_value = "bench-out")]
-    pub out: PathBuf,
+    /// Folder for the CSV, Markdown and SVG outputs (created if missing). Default:
+    /// `docs/bench` (the figures the README quotes), or `target/bench-quick` with
+    /// `--quick`, so a smoke run never overwrites them.
+    #[arg(short, long)]
+    pub out: Option<PathBuf>,
     /// A smoke run (well under a minute): few paths, small tables, tiny frames. Its
     /// figures are not for quoting.
     #[arg(long)]
@@ -106,13 +108,13 @@ impl Config {
             scheme_times: (1025, 129),
             timing: timing::TimingConfig {
                 evals: 2048,
-                repeats: 21,
+                repeats: 51,
             },
             lookup: gpu::LookupConfig {
                 width: 640,
                 height: 480,
-                spp: 4,
-                repeats: 5,
+                spp: 2,
+                repeats: 25,
                 table_n: 64,
             },
             image: gpu::ImageConfig {
@@ -154,7 +156,8 @@ impl Config {
                     spp: 4,
                     seed: 1,
                 },
-                repeats: 3,
+                repeats: 7,
+                build_repeats: 3,
                 sizes: vec![
                     (80, 60),
                     (160, 120),
@@ -224,6 +227,7 @@ impl Config {
                     seed: 1,
                 },
                 repeats: 1,
+                build_repeats: 1,
                 sizes: vec![(80, 60), (160, 120)],
                 sizes_spp: 1,
                 spps: vec![1, 2],
@@ -247,9 +251,20 @@ pub struct GpuResults {
     /// Triangle sweep.
     pub meshes: Option<Result<Vec<gpu::MeshScale>, String>>,
     /// Image-size and sample sweeps (mesh name, sizes, samples).
-    pub frames: Option<Result<(String, Vec<gpu::FramePoint>, Vec<gpu::FramePoint>), String>>,
+    pub frames: Option<Result<gpu::FrameSweeps, String>>,
     /// Why the GPU half did not run at all.
     pub not_run: Option<String>,
+    /// The adapter runs on the CPU (lavapipe).
+    pub cpu_adapter: bool,
+    /// The triangle sweep's growth rates use CPU time instead of wall time: the adapter
+    /// runs on the CPU and other processes used more than [`CONTENDED`] of the machine
+    /// during the sweep.
+    pub scale_cpu_basis: bool,
+    /// The same for the image-size and sample sweeps.
+    pub frames_cpu_basis: bool,
+    /// The lookup costs are stated by the per-round ratios (other processes used more
+    /// than [`CONTENDED`] of the machine meanwhile) rather than by the fastest frames.
+    pub lookup_paired: bool,
 }
 
 /// Everything one run measured.
@@ -265,20 +280,83 @@ pub struct Results {
     /// GPU sections.
     pub gpu: GpuResults,
     /// Wall time of each section, seconds.
-    pub sections: Vec<(String, f64)>,
+    pub sections: Vec<Section>,
     /// Start time (UTC, ISO 8601).
     pub started: String,
     /// The command line.
     pub command: String,
 }
 
-fn section<T>(sections: &mut Vec<(String, f64)>, name: &str, f: impl FnOnce() -> T) -> T {
+/// Share of the machine's CPU time used by other processes above which a CPU
+/// adapter's wall times are judged disturbed (one core of two busy elsewhere is 0.5).
+pub const CONTENDED: f64 = 0.15;
+
+/// One timed section of the run.
+#[derive(Clone, Debug)]
+pub struct Section {
+    /// Its name.
+    pub name: String,
+    /// Wall time, seconds.
+    pub seconds: f64,
+    /// Share of the machine's CPU time that other processes used meanwhile (Linux),
+    /// which disturbs every timing, lavapipe's most: it runs on the same cores.
+    pub others_cpu: Option<f64>,
+}
+
+/// CPU time of the whole machine (busy, total) and of this process, in clock ticks,
+/// from /proc (Linux only).
+fn cpu_ticks() -> Option<(u64, u64, u64)> {
+    let stat = std::fs::read_to_string("/proc/stat").ok()?;
+    let fields: Vec<u64> = stat
+        .lines()
+        .next()?
+        .split_whitespace()
+        .skip(1)
+        .take(8) // user … steal; guest time is already counted in user
+        .filter_map(|f| f.parse().ok())
+        .collect();
+    let total: u64 = fields.iter().sum();
+    // idle and iowait are not busy.
+    let busy = total - fields.get(3).copied().unwrap_or(0) - fields.get(4).copied().unwrap_or(0);
+    let own = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the command name (which may hold spaces) start at state.
+    let after = own.rsplit_once(')')?.1;
+    let f: Vec<i64> = after
+        .split_whitespace()
+        .skip(1)
+        .map(|x| x.parse().unwrap_or(0))
+        .collect();
+    // utime and stime are fields 14 and 15 of the line: after `state` (skipped), the
+    // 11th and 12th.
+    let own_ticks = u64::try_from(f.get(10)? + f.get(11)?).ok()?;
+    Some((busy, total, own_ticks))
+}
+
+fn section<T>(sections: &mut Vec<Section>, name: &str, f: impl FnOnce() -> T) -> T {
     eprintln!("bench: {name} …");
+    let before = cpu_ticks();
     let start = Instant::now();
     let v = f();
-    let s = start.elapsed().as_secs_f64();
-    eprintln!("bench: {name} done in {s:.1} s");
-    sections.push((name.to_string(), s));
+    let seconds = start.elapsed().as_secs_f64();
+    let others_cpu = match (before, cpu_ticks()) {
+        (Some(a), Some(b)) if b.1 > a.1 => {
+            let others = (b.0 - a.0).saturating_sub(b.2 - a.2);
+            Some(others as f64 / (b.1 - a.1) as f64)
+        }
+        _ => None,
+    };
+    eprintln!(
+        "bench: {name} done in {seconds:.1} s{}",
+        others_cpu.map_or(String::new(), |o| format!(
+            " (other processes used {:.0}% of the CPU meanwhile)",
+            100.0 * o
+        ))
+    );
+    sections.push(Section {
+        name: name.to_string(),
+        seconds,
+        others_cpu,
+    });
     v
 }
 
@@ -300,8 +378,14 @@ pub fn run(args: BenchArgs) -> Result<()> {
     } else {
         Config::full()
     };
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("creating {}", args.out.display()))?;
+    let out = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from(if args.quick {
+            "target/bench-quick"
+        } else {
+            "docs/bench"
+        })
+    });
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut sections = Vec::new();
 
@@ -337,6 +421,7 @@ pub fn run(args: BenchArgs) -> Result<()> {
         None => g.not_run = Some("--skip-gpu".into()),
         Some(dev) => {
             g.device = Some((dev.device_name.clone(), dev.driver.clone()));
+            g.cpu_adapter = dev.cpu_adapter;
             eprintln!("bench: GPU sections on {}", dev.device_name);
             let subject = section(&mut sections, "GPU: load the subject scene", || {
                 gpu::subject_scene(&args.assets)
@@ -390,11 +475,25 @@ pub fn run(args: BenchArgs) -> Result<()> {
                             &config.scale,
                         ))
                     }));
+                    let contended = |name: &str| {
+                        sections
+                            .iter()
+                            .find(|s| s.name == name)
+                            .and_then(|s| s.others_cpu)
+                            .is_some_and(|o| o > CONTENDED)
+                    };
+                    g.scale_cpu_basis =
+                        dev.cpu_adapter && contended("GPU: triangles and BVH build");
+                    g.frames_cpu_basis = dev.cpu_adapter && contended("GPU: pixels and samples");
                 }
             }
         }
     }
-    sections.push(("total".into(), start.elapsed().as_secs_f64()));
+    sections.push(Section {
+        name: "total".into(),
+        seconds: start.elapsed().as_secs_f64(),
+        others_cpu: None,
+    });
     let command = std::env::args()
         .map(|a| if a.contains(' ') { format!("'{a}'") } else { a })
         .collect::<Vec<_>>()
@@ -409,10 +508,18 @@ pub fn run(args: BenchArgs) -> Result<()> {
         started,
         command,
     };
-    let failures = report::write(&results, &args.out)?;
+    let failures = report::write(&results, &out)?;
+    // The front on stdout: the part of the report a reader wants first.
+    if let Ok(text) = std::fs::read_to_string(out.join("report.md")) {
+        if let Some(start) = text.find("## The Pareto front") {
+            let rest = &text[start..];
+            let end = rest.find("\n### ").unwrap_or(rest.len());
+            println!("{}", rest[..end].trim_end());
+        }
+    }
     eprintln!(
         "bench: wrote {} in {:.0} s",
-        args.out.join("report.md").display(),
+        out.join("report.md").display(),
         start.elapsed().as_secs_f64()
     );
     if !failures.is_empty() {

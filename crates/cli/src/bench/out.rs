@@ -106,3 +106,26 @@ pub fn full(x: f64) -> String {
 pub fn opt(x: Option<f64>) -> String {
     x.map(full).unwrap_or_default()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn formatting() {
+        assert_eq!(sig(0.0), "0");
+        assert_eq!(sig(0.012345), "0.0123");
+        assert_eq!(sig(123.45), "123");
+        assert_eq!(sig(1.5e-7), "1.50e-7");
+        assert_eq!(sig(f64::INFINITY), "∞");
+        let mut t = Table::new(&["a", "b"]);
+        t.push(vec!["x, y".into(), "say \"hi\"".into()]);
+        let p = std::env::temp_dir().join(format!("shutter-bench-csv-{}.csv", std::process::id()));
+        t.write_csv(&p).unwrap();
+        assert_eq!(
+            std::fs::read_to_string(&p).unwrap(),
+            "a,b\n\"x, y\",\"say \"\"hi\"\"\"\n"
+        );
+        let _ = std::fs::remove_file(&p);
+    }
+}

@@ -14,6 +14,9 @@ use super::out::{full, markdown, opt, sig, Table};
 use super::plot::{log_log, Panel, Series};
 use super::Results;
 
+/// The setup whose GPU costs the Pareto front ranks by.
+const PRIMARY: &str = "subject, primary rays";
+
 /// The current time, UTC, as `YYYY-MM-DD HH:MM:SS UTC`.
 pub fn utc_now() -> String {
     let secs = std::time::SystemTime::now()
@@ -188,16 +191,32 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
     let total = r
         .sections
         .iter()
-        .find(|s| s.0 == "total")
-        .map_or(0.0, |s| s.1);
+        .find(|s| s.name == "total")
+        .map_or(0.0, |s| s.seconds);
     let _ = writeln!(md, "- Run time: {total:.0} s ({})", {
         r.sections
             .iter()
-            .filter(|s| s.0 != "total")
-            .map(|(n, s)| format!("{n} {s:.0} s"))
+            .filter(|s| s.name != "total")
+            .map(|s| format!("{} {:.0} s", s.name, s.seconds))
             .collect::<Vec<_>>()
             .join(", ")
     });
+    let busy: Vec<String> = r
+        .sections
+        .iter()
+        .filter_map(|s| {
+            s.others_cpu
+                .map(|o| format!("{} {}%", s.name, sig(100.0 * o)))
+        })
+        .collect();
+    if !busy.is_empty() {
+        let _ = writeln!(
+            md,
+            "- Other processes' share of the machine's CPU time during each section (they slow every timing, \
+             lavapipe's most, which runs on the same cores): {}",
+            busy.join(", ")
+        );
+    }
     let _ = writeln!(
         md,
         "- Every figure below was measured by this command in this run; ratios compare measurements of the same run.\n"
@@ -218,13 +237,15 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
         r.config.sweep.table_sizes.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", "),
         r.config.lookup.table_n
     );
-    let gpu_ratio = |mode_prefix: &str| -> Option<f64> {
+    let paired = r.gpu.lookup_paired;
+    let gpu_lookup = |mode_prefix: &str| -> Option<(f64, f64)> {
         gpu_cost.and_then(|v| {
             v.iter()
-                .find(|c| c.kernel == "primary" && c.mode.starts_with(mode_prefix))
-                .map(|c| c.ratio)
+                .find(|c| c.setup == PRIMARY && c.mode.starts_with(mode_prefix))
+                .map(|c| super::gpu::lookup_ratio(v, c, paired))
         })
     };
+    let gpu_ratio = |mode_prefix: &str| gpu_lookup(mode_prefix).map(|x| x.0);
     let cpu_ns = |evaluator: &str, n: Option<usize>| -> Option<f64> {
         let v: Vec<f64> = r
             .cost
@@ -234,7 +255,7 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
                     && (n.is_none() || c.n == n)
                     && (c.scheme.is_none() || c.scheme == Some(Scheme::TrsSlerp))
             })
-            .map(|c| c.timing.median_ns)
+            .map(|c| c.timing.min_ns)
             .collect();
         (!v.is_empty()).then(|| super::gpu::median(&v))
     };
@@ -244,7 +265,7 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
             "image",
             "nearest: N",
             "linear: N",
-            "exact (f32 shader)",
+            "exact: the shader's f32 arithmetic (host emulation)",
             "GPU frame time vs static: nearest / linear / exact",
             "cheapest that reaches it",
         ]
@@ -262,32 +283,59 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
                     gpu_ratio("linear"),
                     gpu_ratio("exact trs-slerp"),
                 );
-                let mut candidates: Vec<(String, f64)> = Vec::new();
+                // (name, cost, relative spread of its repeats).
+                let mut candidates: Vec<(String, f64, f64)> = Vec::new();
+                let spread = |prefix: &str| gpu_lookup(prefix).map_or(0.0, |x| x.1);
                 let cost_of =
                     |gpu: Option<f64>, cpu: Option<f64>| gpu.or(cpu).unwrap_or(f64::INFINITY);
                 if let Some(n) = nn {
                     candidates.push((
                         format!("nearest, N = {n}"),
                         cost_of(rn, cpu_ns("table-nearest-f32", Some(n))),
+                        spread("nearest"),
                     ));
                 }
                 if let Some(n) = nl {
                     candidates.push((
                         format!("linear, N = {n}"),
                         cost_of(rl, cpu_ns("table-linear-f32", Some(n))),
+                        spread("linear"),
                     ));
                 }
                 if ex.is_some_and(|e| e <= target) {
-                    candidates.push(("exact".into(), cost_of(re, cpu_ns("exact-f32", None))));
+                    candidates.push((
+                        "exact".into(),
+                        cost_of(re, cpu_ns("exact-f32", None)),
+                        spread("exact trs-slerp"),
+                    ));
                 }
                 candidates.sort_by(|a, b| a.1.total_cmp(&b.1));
-                let cheapest = candidates.first().map_or("none".to_string(), |c| {
-                    if gpu_cost.is_some() {
-                        format!("{} ({} × static)", c.0, sig(c.1))
-                    } else {
-                        format!("{} ({} ns on the CPU)", c.0, sig(c.1))
+                let unit = if gpu_cost.is_some() {
+                    "× static"
+                } else {
+                    "ns on the CPU"
+                };
+                let cheapest = match candidates.as_slice() {
+                    [] => "none".to_string(),
+                    [c] => format!("{} ({} {unit})", c.0, sig(c.1)),
+                    [c, d, ..] => {
+                        let tie = gpu_cost.is_some() && d.1 / c.1 - 1.0 <= c.2.max(d.2);
+                        format!(
+                            "{} ({} {unit}){}",
+                            c.0,
+                            sig(c.1),
+                            if tie {
+                                format!(
+                                    "; ties with {} ({}) within the spread of the repeats",
+                                    d.0,
+                                    sig(d.1)
+                                )
+                            } else {
+                                String::new()
+                            }
+                        )
                     }
-                });
+                };
                 rows.push(vec![
                     format!("{target} px"),
                     label.clone(),
@@ -314,18 +362,19 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
         md.push('\n');
     }
     if let Some(v) = gpu_cost {
-        let get = |k: &str, m: &str| v.iter().find(|c| c.kernel == k && c.mode.starts_with(m));
-        for kernel in ["primary", "shade"] {
-            if let (Some(s), Some(l), Some(e)) = (
-                get(kernel, "static"),
-                get(kernel, "linear"),
-                get(kernel, "exact trs-slerp"),
-            ) {
-                let spread = |c: &super::gpu::LookupCost| (c.max_ms - c.min_ms) / c.median_ms;
-                let noise = spread(s).max(spread(l)).max(spread(e));
-                let diff = e.median_ms / l.median_ms - 1.0;
+        let mut setups: Vec<&str> = v.iter().map(|c| c.setup).collect();
+        setups.dedup();
+        for setup in setups {
+            let get = |m: &str| v.iter().find(|c| c.setup == setup && c.mode.starts_with(m));
+            if let (Some(s), Some(l), Some(e)) =
+                (get("static"), get("linear"), get("exact trs-slerp"))
+            {
+                let (re, ne) = super::gpu::lookup_ratio(v, e, paired);
+                let (rl, nl) = super::gpu::lookup_ratio(v, l, paired);
+                let diff = re / rl - 1.0;
+                let noise = ne.max(nl);
                 let verdict = if diff.abs() <= noise {
-                    "not measurably: the difference is within the spread of the repeats"
+                    "not measurably: the difference is within the noise of the measurement"
                 } else if diff > 0.0 {
                     "yes"
                 } else {
@@ -333,14 +382,17 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
                 };
                 let _ = writeln!(
                     md,
-                    "- Does `exact` in the shader cost more than a table on **{dev}** ({kernel} kernel)? {verdict}. \
-                     exact trs-slerp {} ms, linear {} ms, static {} ms per frame (medians); exact/linear = {}; the \
-                     repeats spread by up to {}%.",
-                    sig(e.median_ms),
-                    sig(l.median_ms),
-                    sig(s.median_ms),
-                    sig(e.median_ms / l.median_ms),
-                    sig(100.0 * noise)
+                    "- Does `exact` in the shader cost more than a table on **{dev}** ({setup})? {verdict}. By {}: \
+                     exact trs-slerp {} × static, linear {} × static, exact / linear = {} (noise ±{}%); fastest frames \
+                     {} ms (exact), {} ms (linear), {} ms (static).",
+                    if paired { "the per-round ratios (median)" } else { "the fastest frames" },
+                    sig(re),
+                    sig(rl),
+                    sig(re / rl),
+                    sig(100.0 * noise),
+                    sig(e.ms.min),
+                    sig(l.ms.min),
+                    sig(s.ms.min)
                 );
             }
         }
@@ -571,14 +623,15 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
                 for s in r.sweep.skips.iter().filter(|s| {
                     s.scheme == Scheme::TrsSlerp && s.path == p.name && s.what.starts_with(ev)
                 }) {
+                    let (b, img) = s.budget.clone().unwrap_or((0.0, String::new()));
                     rows.push(vec![
                         format!("`{}`", p.name),
                         ev.trim_start_matches("auto-").into(),
-                        s.what.clone(),
-                        String::new(),
+                        format!("{b} px"),
+                        img,
                         "—".into(),
                         s.reason.clone(),
-                        String::new(),
+                        "—".into(),
                     ]);
                 }
             }
@@ -780,7 +833,8 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
     let _ = writeln!(
         md,
         "A loop over {} pre-drawn shutter times in a scrambled order, `std::hint::black_box` on every input and output, {} \
-         repeats after a warm-up pass; the median repeat. Per scheme: the median over the paths (fastest–slowest path).\n",
+         repeats after a warm-up pass; the fastest repeat (other work only adds time; the median is in `cpu_cost.csv`). \
+         Per scheme: the median over the paths (fastest–slowest path).\n",
         r.config.timing.evals, r.config.timing.repeats
     );
     {
@@ -797,7 +851,7 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
                 .cost
                 .iter()
                 .filter(|c| c.scheme == Some(s) && c.evaluator == ev)
-                .map(|c| c.timing.median_ns)
+                .map(|c| c.timing.min_ns)
                 .collect();
             if v.is_empty() {
                 "—".to_string()
@@ -876,78 +930,119 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
             let c = r.config.lookup;
             let _ = writeln!(
                 md,
-                "On **{dev}**: the subject scene at {}×{}, {} spp, one frame = one `render_prepared` call (camera upload, passes, \
-                 readback), {} interleaved repeats after a warm-up, medians. The moving camera is the `near-identity` path (1e-6 \
-                 rad), so every mode traces the same rays and the differences are the lookup's cost; `static` is a one-entry \
-                 table. Share = 1 − static / mode.\n",
-                c.width, c.height, c.spp, c.repeats
+                "On **{dev}**: {}×{}, {} spp; one frame = one `render_prepared` call (camera upload, passes, readback); {} \
+                 rounds after a warm-up, each round one frame of every mode, the order reversed every other round. The \
+                 moving camera is the `near-identity` path (1e-6 rad), so every mode traces the same rays and the \
+                 differences are the lookup's cost; `static` is a one-entry table; tables have {} entries. The sky-only \
+                 scene has one triangle behind the camera, so every ray misses: the largest share the lookup can take.\n\n\
+                 Two estimates of each mode's cost against the static camera: the fastest frame over the static \
+                 camera's fastest (other work only ever adds time, so on a quiet machine the fastest frames are the \
+                 cleanest figure), and the median over the rounds of the mode's frame over the static frame of the same \
+                 round (what drifts more slowly than a round cancels, the better figure on a busy machine). This run uses \
+                 the **{}**{}. Share = 1 − 1 / ratio; \"ns per camera ray\" = (ratio − 1) × the static frame's time / \
+                 camera rays. CPU times of the process (lavapipe's threads) are in `gpu_lookup.csv`.\n",
+                c.width,
+                c.height,
+                c.spp,
+                c.repeats,
+                c.table_n,
+                if paired { "per-round ratios" } else { "fastest frames" },
+                if paired {
+                    ": other processes used more than 15% of the machine during the measurement"
+                } else {
+                    ": other processes used less than 15% of the machine during the measurement"
+                },
             );
             let mut t = Table::new(&[
                 "device",
-                "kernel",
+                "setup",
                 "mode",
                 "width",
                 "height",
                 "spp",
-                "median_ms",
-                "min_ms",
-                "max_ms",
-                "ratio_to_static",
+                "wall_min_ms",
+                "wall_median_ms",
+                "wall_max_ms",
+                "cpu_min_ms",
+                "cpu_median_ms",
+                "cpu_max_ms",
+                "ratio_to_static_median",
+                "ratio_to_static_q25",
+                "ratio_to_static_q75",
+                "rounds_ms",
             ]);
             for x in v {
                 t.push(vec![
                     dev.clone(),
-                    x.kernel.into(),
+                    x.setup.into(),
                     x.mode.clone(),
                     c.width.to_string(),
                     c.height.to_string(),
                     c.spp.to_string(),
-                    full(x.median_ms),
-                    full(x.min_ms),
-                    full(x.max_ms),
-                    full(x.ratio),
+                    full(x.ms.min),
+                    full(x.ms.median),
+                    full(x.ms.max),
+                    opt(x.cpu_ms.map(|s| s.min)),
+                    opt(x.cpu_ms.map(|s| s.median)),
+                    opt(x.cpu_ms.map(|s| s.max)),
+                    full(x.ratio.median),
+                    full(x.ratio.q25),
+                    full(x.ratio.q75),
+                    x.rounds_ms
+                        .iter()
+                        .map(|m| format!("{m:.3}"))
+                        .collect::<Vec<_>>()
+                        .join(" "),
                 ]);
             }
             t.write_csv(&dir.join("gpu_lookup.csv"))?;
-            let header: Vec<String> = [
-                "mode",
-                "primary: ms",
-                "primary: × static",
-                "primary: share",
-                "shade: ms",
-                "shade: × static",
-                "shade: share",
-            ]
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
-            let modes: Vec<&String> = v
-                .iter()
-                .filter(|x| x.kernel == "primary")
-                .map(|x| &x.mode)
-                .collect();
+            let mut setups: Vec<&str> = v.iter().map(|c| c.setup).collect();
+            setups.dedup();
+            let mut header = vec!["mode".to_string()];
+            for s in &setups {
+                header.push(format!("{s}: ms, fastest (median)"));
+                header.push("fastest / static's".into());
+                header.push("per round / static (middle half)".into());
+                header.push("share".into());
+                header.push("ns per camera ray".into());
+            }
+            let rays = f64::from(c.width) * f64::from(c.height) * f64::from(c.spp);
+            let mut modes: Vec<&String> = Vec::new();
+            for x in v {
+                if !modes.contains(&&x.mode) {
+                    modes.push(&x.mode);
+                }
+            }
             let rows: Vec<Vec<String>> = modes
                 .iter()
                 .map(|m| {
                     let mut row = vec![(*m).clone()];
-                    for k in ["primary", "shade"] {
-                        match v.iter().find(|x| x.kernel == k && &x.mode == *m) {
-                            Some(x) => {
-                                row.push(format!(
-                                    "{} ({}–{})",
-                                    sig(x.median_ms),
-                                    sig(x.min_ms),
-                                    sig(x.max_ms)
-                                ));
-                                row.push(sig(x.ratio));
-                                row.push(if x.mode.starts_with("1×1") {
-                                    "—".into()
-                                } else {
-                                    format!("{}%", sig(100.0 * (1.0 - 1.0 / x.ratio)))
-                                });
+                    for s in &setups {
+                        let Some(x) = v.iter().find(|x| x.setup == *s && &x.mode == *m) else {
+                            row.extend(std::iter::repeat_n("—".to_string(), 5));
+                            continue;
+                        };
+                        row.push(format!("{} ({})", sig(x.ms.min), sig(x.ms.median)));
+                        let fixed = x.mode.starts_with("1×1");
+                        let q = x.ratio;
+                        let (ratio, _) = super::gpu::lookup_ratio(v, x, paired);
+                        let base = v
+                            .iter()
+                            .find(|y| y.setup == *s && y.mode.starts_with("static"));
+                        row.push(base.map_or("—".into(), |b| sig(x.ms.min / b.ms.min)));
+                        row.push(format!("{} ({}–{})", sig(q.median), sig(q.q25), sig(q.q75)));
+                        row.push(if fixed {
+                            "—".into()
+                        } else {
+                            format!("{}%", sig(100.0 * (1.0 - 1.0 / ratio)))
+                        });
+                        row.push(match base {
+                            Some(b) if !fixed => {
+                                let t = if paired { b.ms.median } else { b.ms.min };
+                                format!("{:+.1}", (ratio - 1.0) * t * 1e6 / rays)
                             }
-                            None => row.extend(["—".into(), "—".into(), "—".into()]),
-                        }
+                            _ => "—".into(),
+                        });
                     }
                     row
                 })
@@ -1103,10 +1198,10 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
     }
 
     let _ = writeln!(md, "## Scale\n");
-    let mut tri_points: Vec<(f64, f64)> = Vec::new();
-    let mut build_points: Vec<(f64, f64)> = Vec::new();
-    let mut shade_points: Vec<(f64, f64)> = Vec::new();
-    let mut shipped: (Vec<(f64, f64)>, Vec<(f64, f64)>, Vec<(f64, f64)>) = Default::default();
+    let mut procedural_curves = Curves::default();
+    let mut shipped = Curves::default();
+    let mut size_points = Vec::new();
+    let mut spp_points = Vec::new();
     match &r.gpu.meshes {
         None => {
             let _ = writeln!(md, "Not measured.\n");
@@ -1122,9 +1217,10 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
             let _ = writeln!(
                 md,
                 "### Render time and BVH build time against triangles\n\nOn **{dev}**: each mesh alone, framed by a static \
-                 camera; primary rays at {}×{}×{} spp and direct lighting (sun and sky) at {}×{}×{} spp, medians of {} repeats. \
-                 BVH: obvhs CWBVH with the renderer's preset, on the CPU (this machine's {} threads). Shipped meshes from \
-                 `assets/meshes`, procedural: a bumpy torus generated at each size.\n",
+                 camera; primary rays at {}×{}×{} spp and direct lighting (sun and sky) at {}×{}×{} spp, the fastest of {} \
+                 frames (the median in brackets){}. BVH: obvhs CWBVH with the renderer's preset, built on the CPU (this \
+                 machine's {} threads), the fastest of {} builds below a million triangles, of two above. Shipped meshes from \
+                 `assets/meshes`; procedural: a bumpy torus generated at each size.\n",
                 c.primary.width,
                 c.primary.height,
                 c.primary.spp,
@@ -1132,7 +1228,15 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
                 c.shade.height,
                 c.shade.spp,
                 c.repeats,
-                std::thread::available_parallelism().map_or(1, |n| n.get())
+                if r.gpu.scale_cpu_basis {
+                    "; the least CPU time of lavapipe's threads beside it, which the growth rates and the plot use: \
+                     other processes took more than 15% of the machine during the sweeps, and they inflate wall time, \
+                     not the CPU time a frame needs"
+                } else {
+                    ""
+                },
+                std::thread::available_parallelism().map_or(1, |n| n.get()),
+                c.build_repeats
             );
             let mut t = Table::new(&[
                 "device",
@@ -1141,114 +1245,162 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
                 "triangles",
                 "nodes",
                 "build_ms",
+                "build_ms_median",
                 "upload_ms",
                 "primary_ms",
+                "primary_ms_median",
                 "primary_mrays_per_s",
                 "shade_ms",
+                "shade_ms_median",
+                "primary_cpu_ms",
+                "primary_cpu_ms_median",
+                "shade_cpu_ms",
+                "shade_cpu_ms_median",
                 "skipped",
             ]);
             let mut rows = Vec::new();
+            let (mut grow_tri, mut grow_shade, mut grow_build) =
+                (Vec::new(), Vec::new(), Vec::new());
             for x in v {
-                let mrays = x.primary_ms.map(|ms| rays / (ms * 1e-3) / 1e6);
+                let mrays = x.primary_ms.map(|ms| rays / (ms.min * 1e-3) / 1e6);
                 t.push(vec![
                     dev.clone(),
                     x.name.clone(),
                     x.kind.into(),
                     x.triangles.to_string(),
                     x.nodes.to_string(),
-                    full(x.build_ms),
+                    full(x.build_ms.min),
+                    full(x.build_ms.median),
                     opt(x.upload_ms),
-                    opt(x.primary_ms),
+                    opt(x.primary_ms.map(|m| m.min)),
+                    opt(x.primary_ms.map(|m| m.median)),
                     opt(mrays),
-                    opt(x.shade_ms),
+                    opt(x.shade_ms.map(|m| m.min)),
+                    opt(x.shade_ms.map(|m| m.median)),
+                    opt(x.primary_cpu_ms.map(|m| m.min)),
+                    opt(x.primary_cpu_ms.map(|m| m.median)),
+                    opt(x.shade_cpu_ms.map(|m| m.min)),
+                    opt(x.shade_cpu_ms.map(|m| m.median)),
                     x.skipped.clone().unwrap_or_default(),
                 ]);
-                rows.push(vec![
+                let with_median =
+                    |m: &super::gpu::Stat| format!("{} ({})", sig(m.min), sig(m.median));
+                let mib =
+                    (x.triangles as f64 * 48.0 + x.nodes as f64 * 80.0) / f64::from(1u32 << 20);
+                let mut row = vec![
                     x.name.clone(),
                     x.triangles.to_string(),
-                    sig(x.build_ms),
-                    x.primary_ms.map_or("—".into(), sig),
+                    sig(mib),
+                    with_median(&x.build_ms),
+                    x.primary_ms.as_ref().map_or("—".into(), with_median),
                     mrays.map_or("—".into(), sig),
-                    x.shade_ms.map_or("—".into(), sig),
-                    x.skipped.clone().unwrap_or_default(),
-                ]);
-                let n = x.triangles as f64;
-                let target = if x.kind == "procedural" {
-                    (&mut tri_points, &mut build_points, &mut shade_points)
-                } else {
-                    (&mut shipped.0, &mut shipped.1, &mut shipped.2)
-                };
-                if let Some(p) = x.primary_ms {
-                    target.0.push((n, p));
+                    x.shade_ms.as_ref().map_or("—".into(), with_median),
+                ];
+                if r.gpu.scale_cpu_basis {
+                    row.push(x.primary_cpu_ms.as_ref().map_or("—".into(), with_median));
+                    row.push(x.shade_cpu_ms.as_ref().map_or("—".into(), with_median));
                 }
-                target.1.push((n, x.build_ms));
-                if let Some(s) = x.shade_ms {
-                    target.2.push((n, s));
+                row.push(x.skipped.clone().unwrap_or_default());
+                rows.push(row);
+                let (primary, shade) = if r.gpu.scale_cpu_basis {
+                    (
+                        x.primary_cpu_ms.or(x.primary_ms),
+                        x.shade_cpu_ms.or(x.shade_ms),
+                    )
+                } else {
+                    (x.primary_ms, x.shade_ms)
+                };
+                let n = x.triangles as f64;
+                let procedural = x.kind == "procedural";
+                let target = if procedural {
+                    &mut procedural_curves
+                } else {
+                    &mut shipped
+                };
+                if let Some(p) = primary {
+                    target.primary.push((n, p.min));
+                    if procedural {
+                        grow_tri.push((n, p));
+                    }
+                }
+                target.build.push((n, x.build_ms.min));
+                if procedural {
+                    grow_build.push((n, x.build_ms));
+                }
+                if let Some(s) = shade {
+                    target.shade.push((n, s.min));
+                    if procedural {
+                        grow_shade.push((n, s));
+                    }
                 }
             }
             t.write_csv(&dir.join("scale_triangles.csv"))?;
-            let header: Vec<String> = [
+            let mut header: Vec<String> = [
                 "mesh",
                 "triangles",
-                "BVH build (ms)",
-                "primary (ms)",
-                "Mrays/s",
-                "shade (ms)",
-                "not rendered",
+                "triangles + nodes on the GPU, MiB",
+                "BVH build, ms",
+                "primary, wall ms",
+                "Mrays/s (fastest)",
+                "shade, wall ms",
             ]
             .iter()
             .map(|s| s.to_string())
             .collect();
+            if r.gpu.scale_cpu_basis {
+                header.push("primary, CPU ms".into());
+                header.push("shade, CPU ms".into());
+            }
+            header.push("not rendered".into());
             md.push_str(&markdown(&header, &rows));
             md.push('\n');
             md.push_str(&growth(
                 "Primary-ray frame time against triangles (procedural)",
-                &tri_points,
-                (0.0, 0.35),
-                "≈ log n: a log–log slope near 0",
+                &grow_tri,
+                (0.0, 0.25),
+                "≈ log n: a small log–log slope; log₂ n grows by a factor of 1.6 from 10k to 2.5M triangles, a slope of 0.09",
             ));
             md.push_str(&growth(
                 "Shaded frame time against triangles (procedural)",
-                &shade_points,
-                (0.0, 0.35),
-                "≈ log n: a log–log slope near 0",
+                &grow_shade,
+                (0.0, 0.25),
+                "≈ log n, as for primary rays",
             ));
             md.push_str(&growth(
                 "BVH build time against triangles (procedural)",
-                &build_points,
-                (0.8, 1.25),
-                "≈ n (n log n): a log–log slope near 1",
-            ));
-            let mut all_build: Vec<(f64, f64)> = build_points
-                .iter()
-                .chain(shipped.1.iter())
-                .copied()
-                .collect();
-            all_build.sort_by(|a, b| a.0.total_cmp(&b.0));
-            md.push_str(&growth(
-                "BVH build time against triangles (every mesh)",
-                &all_build,
-                (0.8, 1.25),
-                "≈ n: a log–log slope near 1",
+                &grow_build,
+                (0.85, 1.25),
+                "≈ n log n: a log–log slope a little above 1",
             ));
             md.push('\n');
         }
     }
-    let mut size_points = Vec::new();
-    let mut spp_points = Vec::new();
     match &r.gpu.frames {
         None => {}
         Some(Err(e)) => {
             failures.push(format!("pixel and sample sweeps: {e}"));
             let _ = writeln!(md, "**Pixel and sample sweeps failed**: {e}\n");
         }
-        Some(Ok((mesh_name, sizes, spps))) => {
+        Some(Ok(super::gpu::FrameSweeps {
+            mesh: mesh_name,
+            sizes,
+            spps,
+        })) => {
             let _ = writeln!(
                 md,
-                "### Render time against image size and samples\n\nOn **{dev}**. Image size: `{mesh_name}` alone, primary rays, \
-                 {} spp. Samples: the subject scene with direct lighting through the `orbit-90` path (64-entry linear table) at \
-                 {}×{}. Medians of {} repeats.\n",
-                r.config.scale.sizes_spp, r.config.scale.spp_size.0, r.config.scale.spp_size.1, r.config.scale.repeats
+                "### Render time against image size and samples\n\nOn **{dev}**. Image size: `{mesh_name}` alone, primary \
+                 rays, {} spp. Samples: the subject scene with direct lighting through the `orbit-90` path (64-entry linear \
+                 table) at {}×{}. The fastest of {} frames (the median in brackets){}.\n",
+                r.config.scale.sizes_spp,
+                r.config.scale.spp_size.0,
+                r.config.scale.spp_size.1,
+                r.config.scale.repeats,
+                if r.gpu.frames_cpu_basis {
+                    "; the least CPU time of lavapipe's threads beside it, which the growth rates and the plot use: \
+                     other processes took more than 15% of the machine during the sweeps"
+                } else {
+                    ""
+                }
             );
             let mut t = Table::new(&[
                 "device",
@@ -1257,13 +1409,17 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
                 "width",
                 "height",
                 "spp",
+                "min_ms",
                 "median_ms",
+                "cpu_min_ms",
+                "cpu_median_ms",
                 "msamples_per_s",
             ]);
             let mut rows = Vec::new();
+            let (mut grow_size, mut grow_spp) = (Vec::new(), Vec::new());
             for (sweep, list) in [("image size", sizes), ("samples", spps)] {
                 for x in list {
-                    let rate = x.samples() / (x.median_ms * 1e-3) / 1e6;
+                    let rate = x.samples() / (x.ms.min * 1e-3) / 1e6;
                     t.push(vec![
                         dev.clone(),
                         sweep.into(),
@@ -1271,41 +1427,61 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
                         x.width.to_string(),
                         x.height.to_string(),
                         x.spp.to_string(),
-                        full(x.median_ms),
+                        full(x.ms.min),
+                        full(x.ms.median),
+                        opt(x.cpu_ms.map(|m| m.min)),
+                        opt(x.cpu_ms.map(|m| m.median)),
                         full(rate),
                     ]);
-                    rows.push(vec![
+                    let mut row = vec![
                         sweep.into(),
                         format!("{}×{}", x.width, x.height),
                         x.spp.to_string(),
-                        sig(x.median_ms),
+                        format!("{} ({})", sig(x.ms.min), sig(x.ms.median)),
                         sig(rate),
-                    ]);
-                    if sweep == "image size" {
-                        size_points.push((x.samples(), x.median_ms));
+                    ];
+                    if r.gpu.frames_cpu_basis {
+                        row.push(x.cpu_ms.map_or("—".into(), |m| {
+                            format!("{} ({})", sig(m.min), sig(m.median))
+                        }));
+                    }
+                    rows.push(row);
+                    let basis = if r.gpu.frames_cpu_basis {
+                        x.cpu_ms.unwrap_or(x.ms)
                     } else {
-                        spp_points.push((f64::from(x.spp), x.median_ms));
+                        x.ms
+                    };
+                    if sweep == "image size" {
+                        size_points.push((x.samples(), basis.min));
+                        grow_size.push((x.samples(), basis));
+                    } else {
+                        spp_points.push((f64::from(x.spp), basis.min));
+                        grow_spp.push((f64::from(x.spp), basis));
                     }
                 }
             }
             t.write_csv(&dir.join("scale_frames.csv"))?;
-            let header: Vec<String> = ["sweep", "image", "spp", "ms", "M samples/s"]
-                .iter()
-                .map(|s| s.to_string())
-                .collect();
+            let mut header: Vec<String> =
+                ["sweep", "image", "spp", "wall ms", "M samples/s (fastest)"]
+                    .iter()
+                    .map(|s| s.to_string())
+                    .collect();
+            if r.gpu.frames_cpu_basis {
+                header.push("CPU ms".into());
+            }
             md.push_str(&markdown(&header, &rows));
             md.push('\n');
             md.push_str(&growth(
                 "Frame time against pixels",
-                &size_points,
-                (0.8, 1.2),
-                "≈ pixels: a log–log slope near 1",
+                &grow_size,
+                (0.85, 1.15),
+                "≈ pixels: a log–log slope of 1",
             ));
             md.push_str(&growth(
                 "Frame time against samples per pixel",
-                &spp_points,
-                (0.8, 1.2),
-                "≈ samples: a log–log slope near 1",
+                &grow_spp,
+                (0.85, 1.15),
+                "≈ samples: a log–log slope of 1",
             ));
             md.push('\n');
         }
@@ -1315,13 +1491,48 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
     plots(
         r,
         dir,
-        &tri_points,
-        &build_points,
-        &shade_points,
+        &procedural_curves,
         &shipped,
         &size_points,
         &spp_points,
     )?;
+    let _ = writeln!(
+        md,
+        "## Method, and the choices made where the issue was silent\n"
+    );
+    let _ = writeln!(
+        md,
+        "- **Reference**: each scheme's own f64 path (`CameraPath::sample`); errors are never measured against another \
+         scheme except in \"Between schemes\".\n\
+         - **Ray-angle error**: the angle between corresponding camera rays (same raster position, each camera's own fov), \
+         the largest over a 7×7 grid of raster positions that includes the image's corners, edge midpoints and centre, at \
+         640×480 and 3840×2160 (the aspect changes which rays exist); pixels are that angle over the reference's central \
+         pixel, 2·atan(tan(fov/2)/H) (shutter-core's `pixel_angle_at_centre`). Eye-position errors are in `accuracy.csv` \
+         (`eye_error`, scene units); directions are what the tables and the bound of `CameraTable::auto` are about.\n\
+         - **Shutter times**: {} equally spaced times in every table interval (from its node, so the midpoints where \
+         `nearest` switches are included), every k-th interval when there are more than {}, plus the closing time; the \
+         shutter is [0, 1] in key time with a linear warp.\n\
+         - **The shader's arithmetic**: tables and `exact` are evaluated as `shaders/camera.wgsl` does, in f32 on the host \
+         (module `shader_f32`), because reading per-ray cameras back from the GPU would need a kernel of its own; the GPU's \
+         own `exact` is checked against a fine table on the GPU (\"the shader's exact against a 4096-entry linear \
+         table\").\n\
+         - **CPU timing**: a hand-written loop (fastest of {} repeats, `std::hint::black_box`) rather than criterion or divan, \
+         so the one command needs no cargo bench and finishes in minutes.\n\
+         - **GPU timing**: whole frames through the renderer's public entry point (`render_prepared`). The lookup's cost \
+         is a ratio of frames timed in the same round (every mode once per round, the order reversed every other round), \
+         the median over the rounds, on a path that moves by 1e-6 rad so that every mode traces the same rays: this \
+         machine is shared, and a ratio within a round cancels what other processes do on a slower time scale. The scale \
+         sweeps take the fastest of their repeats, or, on a CPU adapter while other processes took more than 15% of the \
+         machine, the least CPU time of this process (lavapipe runs the kernels on its threads). lavapipe runs on CPU \
+         cores, so its figures say how the kernel's arithmetic weighs against traversal on a CPU, not on a discrete GPU; \
+         no other device was lent to this run.\n\
+         - **Image error**: RMSE of linear RGB (nv-flip was not tried); same-sample comparisons isolate the camera's \
+         error from the sampling noise.\n\
+         - **Procedural mesh**: a bumpy torus (two sums of sines on the tube radius), exactly 2·u·v triangles, so the sweep \
+         reaches 4M triangles without a large file. Meshes the adapter cannot bind are built and timed, not rendered.\n",
+        r.config.sweep.per_interval, r.config.sweep.max_intervals,
+        r.config.timing.repeats
+    );
     let _ = writeln!(md, "## Plots\n");
     let _ = writeln!(md, "- ![error against N](error_vs_n.svg) `error_vs_n.svg`: `trs-slerp`, every path, pixels at {}.", labels[big(r)]);
     let _ = writeln!(md, "- ![error against N by scheme](error_vs_n_by_scheme.svg) `error_vs_n_by_scheme.svg`: every scheme, worst path.");
@@ -1337,9 +1548,9 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
     }
     md.push('\n');
 
-    let mut timings = Table::new(&["section", "seconds"]);
-    for (n, s) in &r.sections {
-        timings.push(vec![n.clone(), full(*s)]);
+    let mut timings = Table::new(&["section", "seconds", "other_processes_cpu_share"]);
+    for s in &r.sections {
+        timings.push(vec![s.name.clone(), full(s.seconds), opt(s.others_cpu)]);
     }
     timings.write_csv(&dir.join("timings.csv"))?;
 
@@ -1363,48 +1574,78 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
     Ok(failures)
 }
 
-/// A paragraph on a growth rate: the fitted exponent, the local slopes, and where they
-/// leave the expected range.
-fn growth(title: &str, points: &[(f64, f64)], expected: (f64, f64), what: &str) -> String {
+/// A paragraph on a growth rate: the exponent fitted to the fastest timings, the slope
+/// of each step, and the steps whose slope is outside `expected` even at the most
+/// favourable pairing of fastest and slowest repeats (so a step is named only where
+/// the timing noise cannot explain it).
+fn growth(
+    title: &str,
+    points: &[(f64, super::gpu::Stat)],
+    expected: (f64, f64),
+    what: &str,
+) -> String {
     let mut s = String::new();
-    let Some(k) = log_log_slope(points) else {
+    let best: Vec<(f64, f64)> = points.iter().map(|(x, t)| (*x, t.min)).collect();
+    let Some(k) = log_log_slope(&best) else {
         return s;
     };
-    let local = local_slopes(points);
+    let local = local_slopes(&best);
+    let slope = |x0: f64, y0: f64, x1: f64, y1: f64| (y1 / y0).ln() / (x1 / x0).ln();
     let outside: Vec<String> = points
         .windows(2)
         .zip(&local)
-        .filter(|(_, l)| **l < expected.0 || **l > expected.1)
+        .filter(|(w, _)| {
+            let (a, b) = (&w[0], &w[1]);
+            let lo = slope(a.0, a.1.max, b.0, b.1.min);
+            let hi = slope(a.0, a.1.min, b.0, b.1.max);
+            hi < expected.0 || lo > expected.1
+        })
         .map(|(w, l)| format!("{} → {}: {}", sig(w[0].0), sig(w[1].0), sig(*l)))
         .collect();
+    let verdict = if k < expected.0 || k > expected.1 {
+        format!(
+            " **Not as it should be**: the fitted exponent is outside {}–{}.",
+            expected.0, expected.1
+        )
+    } else {
+        String::new()
+    };
+    let steps = if outside.is_empty() {
+        " No step leaves the expected range by more than the spread of its repeats.".to_string()
+    } else {
+        format!(
+            " Steps outside {}–{} beyond the spread of the repeats: {}.",
+            expected.0,
+            expected.1,
+            outside.join("; ")
+        )
+    };
     let _ = writeln!(
         s,
-        "- **{title}**: fitted exponent {} over {} points (expected {what}); local slopes {}.{}",
+        "- **{title}**: fitted exponent {} over {} points (expected {what}); step slopes {}.{verdict}{steps}",
         sig(k),
         points.len(),
         local.iter().map(|l| sig(*l)).collect::<Vec<_>>().join(", "),
-        if outside.is_empty() {
-            " Every step is in the expected range.".to_string()
-        } else {
-            format!(
-                " **Not as it should be** (slope outside {}–{}) at {}.",
-                expected.0,
-                expected.1,
-                outside.join("; ")
-            )
-        }
     );
     s
 }
 
-#[allow(clippy::too_many_arguments)]
+/// Fastest timings against triangle count, for the plots.
+#[derive(Default)]
+struct Curves {
+    /// Primary-ray frame, ms.
+    primary: Vec<(f64, f64)>,
+    /// BVH build, ms.
+    build: Vec<(f64, f64)>,
+    /// Shaded frame, ms.
+    shade: Vec<(f64, f64)>,
+}
+
 fn plots(
     r: &Results,
     dir: &Path,
-    tri: &[(f64, f64)],
-    build: &[(f64, f64)],
-    shade: &[(f64, f64)],
-    shipped: &(Vec<(f64, f64)>, Vec<(f64, f64)>, Vec<(f64, f64)>),
+    procedural: &Curves,
+    shipped: &Curves,
     sizes: &[(f64, f64)],
     spps: &[(f64, f64)],
 ) -> Result<()> {
@@ -1473,7 +1714,7 @@ fn plots(
         r.cost
             .iter()
             .find(|c| c.evaluator == ev && c.n == Some(n))
-            .map(|c| c.timing.median_ns)
+            .map(|c| c.timing.min_ns)
     };
     let mut series = Vec::new();
     for (ev, cost_ev) in [
@@ -1506,7 +1747,7 @@ fn plots(
             .cost
             .iter()
             .filter(|c| c.evaluator == "exact-f32" && c.scheme == Some(s))
-            .map(|c| c.timing.median_ns)
+            .map(|c| c.timing.min_ns)
             .collect();
         if let (Some(e), false) = (exact_worst(r, s, g), ns.is_empty()) {
             series.push(Series {
@@ -1518,7 +1759,7 @@ fn plots(
     }
     let mut panels = vec![Panel {
         title: "CPU: cost of one lookup (trs-slerp tables)".into(),
-        x_label: "ns per evaluation (median)".into(),
+        x_label: "ns per evaluation (fastest repeat)".into(),
         y_label: format!("worst max ray error, px at {label}"),
         series,
         hlines: hlines.clone(),
@@ -1529,61 +1770,66 @@ fn plots(
         for (mode, ev) in [("nearest", "nearest"), ("linear", "linear")] {
             if let (Some(c), Some((e, _))) = (
                 v.iter()
-                    .find(|c| c.kernel == "primary" && c.mode.starts_with(mode)),
+                    .find(|c| c.setup == PRIMARY && c.mode.starts_with(mode)),
                 worst_at(r, Scheme::TrsSlerp, ev, n, g),
             ) {
                 s.push(Series {
                     name: format!("{mode}, N = {n}"),
-                    points: vec![(c.ratio, e)],
+                    points: vec![(super::gpu::lookup_ratio(v, c, r.gpu.lookup_paired).0, e)],
                     points_only: true,
                 });
             }
         }
         if let (Some(c), Some(e)) = (
             v.iter()
-                .find(|c| c.kernel == "primary" && c.mode == "exact trs-slerp"),
+                .find(|c| c.setup == PRIMARY && c.mode == "exact trs-slerp"),
             exact_worst(r, Scheme::TrsSlerp, g),
         ) {
             s.push(Series {
                 name: "exact trs-slerp".into(),
-                points: vec![(c.ratio, e)],
+                points: vec![(super::gpu::lookup_ratio(v, c, r.gpu.lookup_paired).0, e)],
                 points_only: true,
             });
         }
         panels.push(Panel {
             title: format!("GPU: {dev}"),
-            x_label: "frame time / static camera (primary rays)".into(),
+            x_label: "frame time / static camera's (primary rays)".into(),
             y_label: format!("worst max ray error, px at {label}"),
             series: s,
             hlines,
         });
     }
     log_log(&dir.join("error_vs_cost.svg"), &panels, (1400, 560))?;
-    if !tri.is_empty() || !shipped.0.is_empty() {
+    if !procedural.primary.is_empty() || !shipped.primary.is_empty() {
         let dev = r.gpu.device.as_ref().map_or(String::new(), |d| d.0.clone());
         let render = Panel {
             title: format!("render time ({dev})"),
             x_label: "triangles".into(),
-            y_label: "ms per frame".into(),
+            y_label: if r.gpu.scale_cpu_basis {
+                "CPU ms per frame (lavapipe threads)"
+            } else {
+                "ms per frame (fastest)"
+            }
+            .into(),
             series: vec![
                 Series {
                     name: "primary, procedural".into(),
-                    points: tri.to_vec(),
+                    points: procedural.primary.clone(),
                     points_only: false,
                 },
                 Series {
                     name: "shade, procedural".into(),
-                    points: shade.to_vec(),
+                    points: procedural.shade.clone(),
                     points_only: false,
                 },
                 Series {
                     name: "primary, shipped meshes".into(),
-                    points: shipped.0.clone(),
+                    points: shipped.primary.clone(),
                     points_only: true,
                 },
                 Series {
                     name: "shade, shipped meshes".into(),
-                    points: shipped.2.clone(),
+                    points: shipped.shade.clone(),
                     points_only: true,
                 },
             ],
@@ -1596,12 +1842,12 @@ fn plots(
             series: vec![
                 Series {
                     name: "procedural".into(),
-                    points: build.to_vec(),
+                    points: procedural.build.clone(),
                     points_only: false,
                 },
                 Series {
                     name: "shipped meshes".into(),
-                    points: shipped.1.clone(),
+                    points: shipped.build.clone(),
                     points_only: true,
                 },
             ],
@@ -1621,7 +1867,12 @@ fn plots(
                 Panel {
                     title: format!("image size ({dev})"),
                     x_label: "pixel samples per frame".into(),
-                    y_label: "ms per frame".into(),
+                    y_label: if r.gpu.frames_cpu_basis {
+                        "CPU ms per frame (lavapipe threads)"
+                    } else {
+                        "ms per frame (fastest)"
+                    }
+                    .into(),
                     series: vec![Series {
                         name: "primary rays".into(),
                         points: sizes.to_vec(),
@@ -1632,7 +1883,12 @@ fn plots(
                 Panel {
                     title: format!("samples per pixel ({dev})"),
                     x_label: "spp".into(),
-                    y_label: "ms per frame".into(),
+                    y_label: if r.gpu.frames_cpu_basis {
+                        "CPU ms per frame (lavapipe threads)"
+                    } else {
+                        "ms per frame (fastest)"
+                    }
+                    .into(),
                     series: vec![Series {
                         name: "direct lighting".into(),
                         points: spps.to_vec(),

@@ -37,6 +37,9 @@ pub struct SchemeRow {
     pub mean_speed_deg: Option<f64>,
 }
 
+/// A scheme, its path, and the path's camera at each shutter time.
+type Sampled = (Scheme, CameraPath, Vec<(DMat4, f64)>);
+
 /// A scheme that refused a path.
 #[derive(Clone, Debug)]
 pub struct Refusal {
@@ -61,7 +64,7 @@ pub fn run(
     let mut rows = Vec::new();
     let mut refusals = Vec::new();
     for bp in paths {
-        let mut sampled: Vec<(Scheme, CameraPath, Vec<(DMat4, f64)>)> = Vec::new();
+        let mut sampled: Vec<Sampled> = Vec::new();
         for scheme in Scheme::ALL {
             match CameraPath::new(scheme, bp.keys.clone()) {
                 Ok(p) => {

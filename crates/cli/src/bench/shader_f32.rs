@@ -288,3 +288,85 @@ fn quat_to_mat3(q: Vec4) -> Mat3 {
         Vec3::new(xz + wy, yz - wx, 1.0 - (xx + yy)),
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bench::paths;
+    use shutter_core::CameraTable;
+
+    fn close(a: &DMat4, b: &DMat4, tol: f64) -> bool {
+        a.to_cols_array()
+            .iter()
+            .zip(b.to_cols_array())
+            .all(|(x, y)| (x - y).abs() <= tol)
+    }
+
+    /// The f32 evaluation agrees with the f64 path to f32 precision (relative to the
+    /// render origin) at every benchmark path's keys and between them.
+    #[test]
+    fn exact_f32_follows_the_f64_path() {
+        for p in paths::all() {
+            for scheme in SHADER_EXACT {
+                let Ok(path) = CameraPath::new(scheme, p.keys.clone()) else {
+                    continue;
+                };
+                let origin = render_origin(&path, 0.0, 1.0);
+                let ex = F32Exact::new(&path, 0.0, origin).expect("a shader scheme");
+                for i in 0..=16 {
+                    let t = i as f64 / 16.0;
+                    let (m, fov) = ex.eval(t as f32).to_world(origin);
+                    let r = path.sample(t);
+                    // matrix-lerp through the 179° turn is nearly singular mid-way: its
+                    // f32 rounding is amplified, so it gets a looser tolerance.
+                    let tol = if p.name == "turn-179" { 1e-4 } else { 2e-5 };
+                    assert!(
+                        close(
+                            &m,
+                            &r.world_from_camera,
+                            tol * (1.0 + origin.length() * 1e-2)
+                        ),
+                        "{} {scheme} t={t}:\n{m}\nvs\n{}",
+                        p.name,
+                        r.world_from_camera
+                    );
+                    assert!(
+                        (fov - r.fov_deg).abs() < 1e-4,
+                        "{} {scheme} t={t}: fov {fov}",
+                        p.name
+                    );
+                }
+            }
+        }
+        let path = CameraPath::new(Scheme::Alexa, paths::all()[0].keys.clone()).unwrap();
+        assert!(
+            F32Exact::new(&path, 0.0, DVec3::ZERO).is_none(),
+            "alexa is not in the shader"
+        );
+    }
+
+    /// The f32 lookups pick the same entries and weights as shutter-core's f64 ones.
+    #[test]
+    fn f32_table_matches_core_lookups() {
+        let p = &paths::all()[2];
+        let path = CameraPath::new(Scheme::TrsSlerp, p.keys.clone()).unwrap();
+        let origin = render_origin(&path, 0.0, 1.0);
+        for n in [2, 3, 17, 64] {
+            let table = CameraTable::uniform(&path, 0.0, 1.0, n);
+            let t32 = F32Table::new(&table.entries, origin);
+            for i in 0..=40 {
+                let x = i as f64 / 40.0;
+                let (a, _) = t32.nearest(x as f32).to_world(origin);
+                let (b, _) = t32.linear(x as f32).to_world(origin);
+                assert!(
+                    close(&a, &table.nearest(x).world_from_camera, 1e-5),
+                    "nearest n={n} x={x}"
+                );
+                assert!(
+                    close(&b, &table.linear(x).world_from_camera, 1e-5),
+                    "linear n={n} x={x}"
+                );
+            }
+        }
+    }
+}

@@ -1,5 +1,6 @@
 //! CPU cost of one camera evaluation: a timing loop over pre-drawn shutter times with
-//! `std::hint::black_box` on every input and output, repeated, and the median taken.
+//! `std::hint::black_box` on every input and output, repeated; the fastest repeat is
+//! the figure (other work on the machine only adds time), the median beside it.
 
 use std::hint::black_box;
 use std::time::Instant;

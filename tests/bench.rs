@@ -1,0 +1,341 @@
+//! End-to-end test of `shutter bench --quick` (issue 5): it writes every output, the
+//! figures are finite and behave as the math says, and the report states what the
+//! CSVs hold. Needs a Vulkan adapter (lavapipe): the GPU half runs too.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// target/<profile>/shutter, next to this test's own `deps/` folder.
+fn binary() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let dir = exe.parent().unwrap().parent().unwrap();
+    let bin = dir.join(format!("shutter{}", std::env::consts::EXE_SUFFIX));
+    assert!(
+        bin.exists(),
+        "{} is missing: run the tests with `cargo test --workspace` (scripts/test), which builds it",
+        bin.display()
+    );
+    bin
+}
+
+/// One CSV file as rows of named cells (RFC 4180 quotes).
+struct Csv {
+    header: Vec<String>,
+    rows: Vec<Vec<String>>,
+}
+
+impl Csv {
+    fn read(path: &Path) -> Csv {
+        let text =
+            std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let mut lines = text.lines().map(split);
+        let header = lines.next().unwrap_or_default();
+        let rows: Vec<Vec<String>> = lines.collect();
+        for r in &rows {
+            assert_eq!(
+                r.len(),
+                header.len(),
+                "{}: row {r:?} vs header {header:?}",
+                path.display()
+            );
+        }
+        Csv { header, rows }
+    }
+
+    fn col(&self, name: &str) -> usize {
+        self.header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("no column {name} in {:?}", self.header))
+    }
+
+    fn records(&self) -> Vec<HashMap<&str, &str>> {
+        self.rows
+            .iter()
+            .map(|r| {
+                self.header
+                    .iter()
+                    .map(String::as_str)
+                    .zip(r.iter().map(String::as_str))
+                    .collect()
+            })
+            .collect()
+    }
+}
+
+fn split(line: &str) -> Vec<String> {
+    let mut cells = Vec::new();
+    let mut cur = String::new();
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                cur.push('"');
+                chars.next();
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => cells.push(std::mem::take(&mut cur)),
+            _ => cur.push(c),
+        }
+    }
+    cells.push(cur);
+    cells
+}
+
+fn num(s: &str) -> f64 {
+    s.parse().unwrap_or_else(|_| panic!("not a number: `{s}`"))
+}
+
+#[test]
+fn bench_quick_writes_consistent_outputs() {
+    let out = root()
+        .join("target")
+        .join("test-output")
+        .join("bench")
+        .join("quick");
+    let _ = std::fs::remove_dir_all(&out);
+    let o = Command::new(binary())
+        .args(["bench", "--quick", "--out"])
+        .arg(&out)
+        .current_dir(root())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "shutter bench --quick failed:\n{err}");
+    assert!(!err.contains("panicked"), "{err}");
+
+    for f in [
+        "report.md",
+        "accuracy.csv",
+        "skipped.csv",
+        "schemes.csv",
+        "cpu_cost.csv",
+        "gpu_lookup.csv",
+        "image_error.csv",
+        "exact_check.csv",
+        "scale_triangles.csv",
+        "scale_frames.csv",
+        "timings.csv",
+        "error_vs_n.svg",
+        "error_vs_n_by_scheme.svg",
+        "error_vs_cost.svg",
+        "time_vs_triangles.svg",
+        "time_vs_pixels_spp.svg",
+    ] {
+        let p = out.join(f);
+        assert!(p.is_file(), "{} is missing", p.display());
+        if f.ends_with(".svg") {
+            let s = std::fs::read_to_string(&p).unwrap();
+            assert!(
+                s.starts_with("<svg") && s.contains("</svg>"),
+                "{f} is not an SVG"
+            );
+        }
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+
+    // Accuracy: finite, non-negative, and shaped as interpolation theory says.
+    let acc = Csv::read(&out.join("accuracy.csv"));
+    let px4k = acc.col("px_3840x2160");
+    let mut by_key: HashMap<(String, String, String), Vec<(usize, f64)>> = HashMap::new();
+    for r in &acc.rows {
+        for (i, h) in acc.header.iter().enumerate() {
+            if h.starts_with("px_") || h.starts_with("arcsec_") || h == "eye_error" {
+                let v = num(&r[i]);
+                assert!(v.is_finite() && v >= 0.0, "{h} = {v} in {r:?}");
+            }
+        }
+        let (scheme, path, ev) = (
+            r[acc.col("scheme")].clone(),
+            r[acc.col("path")].clone(),
+            r[acc.col("evaluator")].clone(),
+        );
+        if ev == "exact-f32" {
+            // The f32 floor of the shader's own evaluation: far below a pixel.
+            assert!(
+                num(&r[px4k]) < 0.01,
+                "exact-f32 {scheme} {path}: {} px",
+                r[px4k]
+            );
+        }
+        if ev == "nearest" || ev == "linear" {
+            by_key
+                .entry((scheme, path, ev.clone()))
+                .or_default()
+                .push((num(&r[acc.col("n")]) as usize, num(&r[px4k])));
+        }
+        if ev.starts_with("auto-") {
+            // The N that auto picked meets its budget (f32 rounding may add a hair).
+            let budget = num(&r[acc.col("budget_px")]);
+            let img = &r[acc.col("budget_image")];
+            let measured = num(&r[acc.col(&format!("px_{img}"))]);
+            assert!(
+                measured <= budget * 1.01,
+                "{r:?}: measured {measured} px > budget {budget}"
+            );
+            assert!(num(&r[acc.col("bound_px")]) <= budget, "{r:?}");
+        }
+    }
+    assert!(!by_key.is_empty());
+    for ((scheme, path, ev), mut v) in by_key.clone() {
+        v.sort_by_key(|a| a.0);
+        for w in v.windows(2) {
+            // Doubling N never makes a table worse (beyond the f32 floor).
+            assert!(
+                w[1].1 <= w[0].1 * 1.05 + 1e-3,
+                "{scheme} {path} {ev}: N {} → {} px, N {} → {} px",
+                w[0].0,
+                w[0].1,
+                w[1].0,
+                w[1].1
+            );
+        }
+        if ev == "linear" {
+            let nearest = &by_key[&(scheme.clone(), path.clone(), "nearest".to_string())];
+            let (n, e) = *v.last().unwrap();
+            let ne = nearest.iter().find(|x| x.0 == n).unwrap().1;
+            assert!(
+                e < ne,
+                "{scheme} {path}: linear {e} px ≥ nearest {ne} px at N = {n}"
+            );
+        }
+    }
+
+    // The Pareto front in the report is the one the CSV implies.
+    let sizes: Vec<usize> = {
+        let mut s: Vec<usize> = by_key.values().flatten().map(|x| x.0).collect();
+        s.sort();
+        s.dedup();
+        s
+    };
+    for ev in ["nearest", "linear"] {
+        let worst = |n: usize| {
+            by_key
+                .iter()
+                .filter(|(k, _)| k.0 == "trs-slerp" && k.2 == ev)
+                .map(|(_, v)| v.iter().find(|x| x.0 == n).unwrap().1)
+                .fold(0.0, f64::max)
+        };
+        let min_n = sizes.iter().copied().find(|&n| worst(n) <= 0.1);
+        let cell = min_n.map_or(format!("> {}", sizes.last().unwrap()), |n| n.to_string());
+        let line = report
+            .lines()
+            .find(|l| l.starts_with("| 0.1 px | 3840x2160 |"))
+            .unwrap_or_else(|| panic!("no front row in the report:\n{report}"));
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        let at = if ev == "nearest" { 3 } else { 4 };
+        assert_eq!(cells[at], cell, "front row `{line}`: {ev} N");
+    }
+
+    // GPU: the device is named beside its figures; the static camera is the baseline.
+    let lookup = Csv::read(&out.join("gpu_lookup.csv"));
+    let recs = lookup.records();
+    let device = recs[0]["device"];
+    assert!(
+        !device.is_empty() && report.contains(device),
+        "device `{device}` not named in the report"
+    );
+    for r in recs.iter().filter(|r| r["mode"].starts_with("static")) {
+        assert_eq!(num(r["ratio_to_static_median"]), 1.0, "{r:?}");
+    }
+    for r in &recs {
+        let (q25, m, q75) = (
+            num(r["ratio_to_static_q25"]),
+            num(r["ratio_to_static_median"]),
+            num(r["ratio_to_static_q75"]),
+        );
+        assert!(q25 <= m && m <= q75 && q25 > 0.0, "{r:?}");
+        assert!(!r["rounds_ms"].is_empty(), "{r:?}");
+    }
+    assert!(recs.iter().any(|r| r["mode"] == "exact trs-slerp"));
+    for r in &recs {
+        assert!(num(r["wall_median_ms"]) > 0.0, "{r:?}");
+    }
+
+    // The shader's exact evaluation is the scheme core defines: it agrees with a fine table.
+    for r in Csv::read(&out.join("exact_check.csv")).records() {
+        assert!(num(r["rmse"]) < 1e-3, "shader exact vs linear-4096: {r:?}");
+        assert!(num(r["primitive_mismatch"]) < 0.01, "{r:?}");
+    }
+
+    // Image error: a bigger linear table is closer to exact than a 2-entry nearest one.
+    let img_csv = Csv::read(&out.join("image_error.csv"));
+    let img = img_csv.records();
+    let get = |lookup: &str, n: &str| {
+        img.iter()
+            .find(|r| r["lookup"] == lookup && r["n"] == n)
+            .map(|r| num(r["rmse_vs_same_samples"]))
+            .unwrap_or_else(|| panic!("no {lookup} {n} in image_error.csv"))
+    };
+    let biggest = img
+        .iter()
+        .filter(|r| r["lookup"] == "linear")
+        .map(|r| r["n"])
+        .max_by_key(|n| n.parse::<usize>().unwrap())
+        .unwrap();
+    assert!(
+        get("linear", biggest) < get("nearest", "2"),
+        "linear {biggest} not better than nearest 2"
+    );
+
+    // Scale: every mesh has a build time; rendered ones have frame times.
+    for r in Csv::read(&out.join("scale_triangles.csv")).records() {
+        assert!(
+            num(r["build_ms"]) >= 0.0 && num(r["triangles"]) > 0.0,
+            "{r:?}"
+        );
+        if r["skipped"].is_empty() {
+            assert!(
+                num(r["primary_ms"]) > 0.0 && num(r["shade_ms"]) > 0.0,
+                "{r:?}"
+            );
+        }
+    }
+    assert!(
+        report.contains("## The Pareto front") && report.contains("Quick"),
+        "{report}"
+    );
+}
+
+#[test]
+fn bench_skip_gpu_measures_the_cpu_half_only() {
+    let out = root()
+        .join("target")
+        .join("test-output")
+        .join("bench")
+        .join("skip-gpu");
+    let _ = std::fs::remove_dir_all(&out);
+    let o = Command::new(binary())
+        .args(["bench", "--quick", "--skip-gpu", "--out"])
+        .arg(&out)
+        .current_dir(root())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        o.status.success(),
+        "shutter bench --quick --skip-gpu failed:\n{err}"
+    );
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        report.contains("GPU: not measured (--skip-gpu)"),
+        "{report}"
+    );
+    assert!(
+        report.contains("ns on the CPU"),
+        "the front ranks by CPU cost:\n{report}"
+    );
+    assert!(out.join("accuracy.csv").is_file() && out.join("error_vs_n.svg").is_file());
+    assert!(
+        !out.join("gpu_lookup.csv").exists(),
+        "no GPU figures without the GPU"
+    );
+    // The front is printed on stdout too.
+    assert!(String::from_utf8_lossy(&o.stdout).contains("## The Pareto front"));
+}
