@@ -403,3 +403,32 @@ fn bad_arguments() {
     let o = run(&["path", s(&scene), "--times", "0,abc"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+/// Run the binary with the Vulkan loader pointed at no driver: as a machine without one.
+fn run_without_vulkan(args: &[&str]) -> Output {
+    Command::new(binary())
+        .args(args)
+        .current_dir(root())
+        .env("VK_ICD_FILENAMES", "/nonexistent/no-driver.json")
+        .env("VK_DRIVER_FILES", "/nonexistent/no-driver.json")
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn no_vulkan_adapter_falls_back_to_the_cpu_with_a_notice() {
+    let d = scratch("no_vulkan");
+    let scene = small_scene(&d, "");
+    let out = d.join("out.png");
+    let o = run_without_vulkan(&["render", s(&scene), "-o", s(&out)]);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("notice: no Vulkan adapter"), "{err}");
+    assert!(err.contains("mesa-vulkan-drivers"), "{err}");
+    assert!(err.contains("CPU reference"), "{err}");
+    assert_eq!(image::open(&out).unwrap().width(), 24);
+    // `info` has nothing to fall back to: a clear error, exit 1.
+    let o = run_without_vulkan(&["info"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("mesa-vulkan-drivers"), "{}", stderr(&o));
+}

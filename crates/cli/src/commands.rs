@@ -160,9 +160,9 @@ impl Device {
                 Ok(Device::Gpu(Box::new((gpu, r))))
             }
             Err(RenderError::NoAdapter(msg)) => {
+                // The message names the driver package to install (mesa-vulkan-drivers).
                 eprintln!(
-                    "notice: no Vulkan adapter ({msg}); rendering on the CPU reference tracer instead. \
-                     For lavapipe on Debian or Ubuntu: apt-get install mesa-vulkan-drivers"
+                    "notice: no Vulkan adapter: {msg}. Rendering on the CPU reference tracer instead."
                 );
                 Ok(Device::Cpu)
             }
