@@ -778,26 +778,33 @@ mod tests {
             let t = table.open + (table.close - table.open) * i as f64 / times as f64;
             let q = table.lookup(path, lookup, t);
             let p = path.sample(t);
-            for iy in 0..=32 {
-                for ix in 0..=32 {
-                    let (px, py) = (w as f64 * ix as f64 / 32.0, h as f64 * iy as f64 / 32.0);
-                    let dir = |c: &CameraSample| {
-                        let tn = (c.fov_deg.to_radians() / 2.0).tan();
-                        let cam = DVec3::new(
-                            (2.0 * px / w as f64 - 1.0) * tn * w as f64 / h as f64,
-                            (1.0 - 2.0 * py / h as f64) * tn,
-                            -1.0,
-                        );
-                        let m = c.world_from_camera;
-                        (m.x_axis.truncate() * cam.x
-                            + m.y_axis.truncate() * cam.y
-                            + m.z_axis.truncate() * cam.z)
-                            .normalize()
-                    };
-                    let (a, b) = (dir(&q), dir(&p));
-                    // The chord form 2·asin(|â − b̂|/2), accurate at small angles.
-                    worst = worst.max(2.0 * ((a - b).length() / 2.0).min(1.0).asin());
-                }
+            worst = worst.max(sample_angle(&q, &p, w, h));
+        }
+        worst
+    }
+
+    /// The largest angle between corresponding rays of two cameras over a 33×33 lattice
+    /// of pixel corners, by the chord form 2·asin(|â − b̂|/2).
+    fn sample_angle(q: &CameraSample, p: &CameraSample, w: u32, h: u32) -> f64 {
+        let mut worst: f64 = 0.0;
+        for iy in 0..=32 {
+            for ix in 0..=32 {
+                let (px, py) = (w as f64 * ix as f64 / 32.0, h as f64 * iy as f64 / 32.0);
+                let dir = |c: &CameraSample| {
+                    let tn = (c.fov_deg.to_radians() / 2.0).tan();
+                    let cam = DVec3::new(
+                        (2.0 * px / w as f64 - 1.0) * tn * w as f64 / h as f64,
+                        (1.0 - 2.0 * py / h as f64) * tn,
+                        -1.0,
+                    );
+                    let m = c.world_from_camera;
+                    (m.x_axis.truncate() * cam.x
+                        + m.y_axis.truncate() * cam.y
+                        + m.z_axis.truncate() * cam.z)
+                        .normalize()
+                };
+                let (a, b) = (dir(q), dir(p));
+                worst = worst.max(2.0 * ((a - b).length() / 2.0).min(1.0).asin());
             }
         }
         worst
@@ -892,6 +899,52 @@ mod tests {
             ratios[ratios.len() - 1],
             ratios.len()
         );
+    }
+
+    /// The hard case the benchmark found: lookat-lerp through a 179° pan with the look
+    /// point one unit from the eye. Mid-shutter the lerped look point passes 0.009 units
+    /// from the eye, so the view turns almost 180° within a sliver of the shutter: a
+    /// sharp peak of the curvature that a few samples per cell must not miss.
+    #[test]
+    fn bound_holds_through_a_near_singular_lookat_pan() {
+        let eye = DVec3::new(0.0, 0.5, 7.0);
+        let look = |deg: f64| {
+            let a = deg.to_radians();
+            eye + DVec3::new(-a.sin(), 0.0, -a.cos())
+        };
+        let path = CameraPath::new(
+            Scheme::LookAtLerp,
+            vec![
+                lkey(0.0, eye, look(0.0), DVec3::Y, 40.0),
+                lkey(1.0, eye, look(179.0), DVec3::Y, 40.0),
+            ],
+        )
+        .unwrap();
+        let (w, h) = (3840, 2160);
+        for budget_px in [0.1, 0.01] {
+            let budget = ErrorBudget {
+                width: w,
+                height: h,
+                max_error_px: budget_px,
+            };
+            let (table, bound) =
+                CameraTable::auto(&path, 0.0, 1.0, Lookup::Linear, budget).unwrap();
+            // Dense in the middle of the shutter, where the view turns fastest.
+            let n = table.entries.len();
+            let steps = 4000;
+            let worst = (0..=steps)
+                .map(|i| {
+                    let t = 0.48 + 0.04 * i as f64 / steps as f64;
+                    sample_angle(&table.linear(t), &path.sample(t), w, h)
+                })
+                .fold(0.0, f64::max);
+            let measured = worst.to_degrees() * 3600.0;
+            assert!(
+                measured <= bound.max_angle_arcsec * (1.0 + 1e-9),
+                "budget {budget_px} px, N = {n}: measured {measured}″ > bound {}″",
+                bound.max_angle_arcsec
+            );
+        }
     }
 
     proptest::proptest! {
