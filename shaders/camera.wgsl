@@ -141,7 +141,7 @@ fn camera_exact(t: f32) -> CameraSample {
     }
     let b = camera_keys[i + 1u];
     let fov = a.fov_deg * (1.0 - s) + b.fov_deg * s;
-    switch camera.lookup {
+    switch CAMERA_LOOKUP {
         case EXACT_LOOKAT_LERP: {
             // lookat-lerp: lerp eye, look and up, then LookAt.
             let eye = a.m[0].xyz * (1.0 - s) + b.m[0].xyz * s;
@@ -168,7 +168,7 @@ fn camera_exact(t: f32) -> CameraSample {
 
 // The pose of a single key in the exact encoding.
 fn exact_key_pose(a: ExactKey) -> CameraSample {
-    switch camera.lookup {
+    switch CAMERA_LOOKUP {
         case EXACT_LOOKAT_LERP: {
             return CameraSample(look_at(a.m[0].xyz, a.m[1].xyz, a.m[2].xyz), a.fov_deg);
         }
@@ -184,7 +184,7 @@ fn exact_key_pose(a: ExactKey) -> CameraSample {
 
 // The camera at warped shutter fraction x (= (t − open)/(close − open)) and key time t.
 fn camera_at(x: f32, t: f32) -> CameraSample {
-    switch camera.lookup {
+    switch CAMERA_LOOKUP {
         case LOOKUP_NEAREST: { return lookup_nearest(x); }
         case LOOKUP_LINEAR: { return lookup_linear(x); }
         default: { return camera_exact(t); }

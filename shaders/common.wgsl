@@ -9,6 +9,15 @@ override WORKGROUP_X: u32 = 8u;
 override WORKGROUP_Y: u32 = 8u;
 // Workgroup size of the ray-list kernel.
 override TRACE_WORKGROUP: u32 = 64u;
+// The render kernel's mode (MODE_SHADE or MODE_PRIMARY) and camera lookup (LOOKUP_* or
+// EXACT_*), set per pipeline by the host: as constants they let the compiler drop the
+// shading and the other lookups' code (llvmpipe compiles every branch otherwise).
+// The host keeps FrameParams.mode and CameraParams.lookup equal to them.
+override RENDER_MODE: u32 = 0u;
+override CAMERA_LOOKUP: u32 = 0u;
+// Which lights the scene has, set per pipeline by the host: bit 0 area lights
+// (FrameParams.light_count > 0), bit 1 the sun (FrameParams.sun_enabled ≠ 0).
+override SCENE_LIGHTS: u32 = 3u;
 
 // A primitive id that means "no hit".
 const MISS: u32 = 0xffffffffu;

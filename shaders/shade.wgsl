@@ -42,6 +42,7 @@ fn shadow_offset(p: vec3<f32>) -> f32 {
 // halved the kernel's speed.
 fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u32) -> Radiance {
     var ray = make_traversal_ray(origin, direction);
+    let light_count = select(0u, frame.light_count, (SCENE_LIGHTS & 1u) != 0u);
     var tmax = INFINITY;
     var any_hit = false;
     // 0: the camera ray; 1: the sun's shadow ray; 2 + k: area light k's.
@@ -60,7 +61,7 @@ fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u
             t = hit.t;
             primitive = hit.primitive;
             var light_hit = MISS;
-            for (var k = 0u; k < frame.light_count; k += 1u) {
+            for (var k = 0u; k < light_count; k += 1u) {
                 let tl = intersect_light(lights[k], ray, t);
                 if tl < t {
                     t = tl;
@@ -79,7 +80,7 @@ fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u
             if dot(n, ray.direction) > 0.0 {
                 n = -n;
             }
-            if frame.mode == MODE_PRIMARY {
+            if RENDER_MODE == MODE_PRIMARY {
                 return Radiance(material.albedo.xyz * -dot(n, ray.direction), t, primitive);
             }
             let p = ray.origin + ray.direction * t;
@@ -94,7 +95,7 @@ fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u
         loop {
             stage += 1u;
             if stage == 1u {
-                if frame.sun_enabled != 0u {
+                if (SCENE_LIGHTS & 2u) != 0u && frame.sun_enabled != 0u {
                     let cos_s = dot(n, frame.sun_direction.xyz);
                     if cos_s > 0.0 {
                         ray = make_traversal_ray(p_shadow, frame.sun_direction.xyz);
@@ -107,7 +108,7 @@ fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u
                 continue;
             }
             let k = stage - 2u;
-            if k >= frame.light_count {
+            if k >= light_count {
                 break;
             }
             let light = lights[k];

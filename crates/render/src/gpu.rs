@@ -1,7 +1,7 @@
 //! The wgpu side: the device, the kernels, uploads, passes and readback.
 
 use std::num::NonZeroU64;
-use std::sync::mpsc;
+use std::sync::{mpsc, Mutex};
 
 use wgpu::util::DeviceExt;
 
@@ -126,7 +126,11 @@ pub struct GpuRenderer {
     frame_layout: wgpu::BindGroupLayout,
     pass_layout: wgpu::BindGroupLayout,
     ray_layout: wgpu::BindGroupLayout,
-    render_pipeline: wgpu::ComputePipeline,
+    module: wgpu::ShaderModule,
+    render_layout: wgpu::PipelineLayout,
+    /// Render pipelines by (`RENDER_MODE`, `CAMERA_LOOKUP`, `SCENE_LIGHTS`), compiled on first use: the
+    /// constants let the compiler drop the other modes' and lookups' code.
+    render_pipelines: Mutex<Vec<(PipelineKey, wgpu::ComputePipeline)>>,
     trace_pipeline: wgpu::ComputePipeline,
     pass_stride: u64,
 }
@@ -174,6 +178,43 @@ fn storage_buffer<T: bytemuck::Pod + Default>(
         label: Some(label),
         contents: bytemuck::cast_slice(data),
         usage: wgpu::BufferUsages::STORAGE | usage,
+    })
+}
+
+/// A render pipeline's constants: (`RENDER_MODE`, `CAMERA_LOOKUP`, `SCENE_LIGHTS`).
+type PipelineKey = (u32, u32, u32);
+
+/// `SCENE_LIGHTS` with every light code path (area lights and the sun); the trace kernel
+/// does not read it.
+const ALL_LIGHTS: u32 = 3;
+
+/// A kernel's pipeline, with the workgroup sizes and the render kernel's mode, camera
+/// lookup and `SCENE_LIGHTS` as pipeline constants.
+fn create_pipeline(
+    device: &wgpu::Device,
+    module: &wgpu::ShaderModule,
+    layout: &wgpu::PipelineLayout,
+    entry: &str,
+    (mode, lookup, lights): PipelineKey,
+) -> wgpu::ComputePipeline {
+    let constants = [
+        ("WORKGROUP_X", f64::from(WORKGROUP_X)),
+        ("WORKGROUP_Y", f64::from(WORKGROUP_Y)),
+        ("TRACE_WORKGROUP", f64::from(TRACE_WORKGROUP)),
+        ("RENDER_MODE", f64::from(mode)),
+        ("CAMERA_LOOKUP", f64::from(lookup)),
+        ("SCENE_LIGHTS", f64::from(lights)),
+    ];
+    device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some(entry),
+        layout: Some(layout),
+        module,
+        entry_point: Some(entry),
+        compilation_options: wgpu::PipelineCompilationOptions {
+            constants: &constants,
+            zero_initialize_workgroup_memory: false,
+        },
+        cache: None,
     })
 }
 
@@ -244,26 +285,15 @@ impl GpuRenderer {
             bind_group_layouts: &[Some(&scene_layout), None, None, Some(&ray_layout)],
             immediate_size: 0,
         });
-        let constants = [
-            ("WORKGROUP_X", f64::from(WORKGROUP_X)),
-            ("WORKGROUP_Y", f64::from(WORKGROUP_Y)),
-            ("TRACE_WORKGROUP", f64::from(TRACE_WORKGROUP)),
-        ];
-        let pipeline = |layout: &wgpu::PipelineLayout, entry: &str| {
-            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some(entry),
-                layout: Some(layout),
-                module: &module,
-                entry_point: Some(entry),
-                compilation_options: wgpu::PipelineCompilationOptions {
-                    constants: &constants,
-                    zero_initialize_workgroup_memory: false,
-                },
-                cache: None,
-            })
-        };
-        let render_pipeline = pipeline(&render_layout, "render");
-        let trace_pipeline = pipeline(&trace_layout, "trace_rays");
+        // Render pipelines are compiled on first use, one per combination of constants
+        // (render_pipeline); the trace kernel validates the module here.
+        let trace_pipeline = create_pipeline(
+            device,
+            &module,
+            &trace_layout,
+            "trace_rays",
+            (MODE_SHADE, 0, ALL_LIGHTS),
+        );
         if let Some(e) = block(scope.pop()) {
             return Err(RenderError::Gpu(format!("kernel compilation: {e}")));
         }
@@ -274,10 +304,26 @@ impl GpuRenderer {
             frame_layout,
             pass_layout,
             ray_layout,
-            render_pipeline,
+            module,
+            render_layout,
+            render_pipelines: Mutex::new(Vec::new()),
             trace_pipeline,
             pass_stride,
         })
+    }
+
+    /// The render pipeline for (mode, camera lookup, `SCENE_LIGHTS`), compiled on first use.
+    fn render_pipeline(&self, device: &wgpu::Device, key: PipelineKey) -> wgpu::ComputePipeline {
+        let mut cache = self
+            .render_pipelines
+            .lock()
+            .unwrap_or_else(|e| e.into_inner());
+        if let Some((_, p)) = cache.iter().find(|(k, _)| *k == key) {
+            return p.clone();
+        }
+        let p = create_pipeline(device, &self.module, &self.render_layout, "render", key);
+        cache.push((key, p.clone()));
+        p
     }
 
     /// Upload a scene's BVH nodes, triangles, materials and lights.
@@ -380,6 +426,9 @@ impl GpuRenderer {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let (width, height) = (settings.width, settings.height);
         let cam = camera.gpu_data(scene.origin());
+        let scene_lights =
+            u32::from(!scene.lights.is_empty()) | (u32::from(scene.sun.is_some()) << 1);
+        let render_pipeline = self.render_pipeline(device, (mode, cam.params.lookup, scene_lights));
         let (sun_direction, sun_irradiance) = scene.sun.unwrap_or_default();
         let frame = FrameParams {
             width,
@@ -538,7 +587,7 @@ impl GpuRenderer {
                             label: Some("samples"),
                             timestamp_writes: None,
                         });
-                        cpass.set_pipeline(&self.render_pipeline);
+                        cpass.set_pipeline(&render_pipeline);
                         cpass.set_bind_group(0, &prepared.bind_group, &[]);
                         cpass.set_bind_group(1, &frame_group, &[]);
                         for s in s0..s1 {
