@@ -18,6 +18,7 @@ pub mod layout;
 mod output;
 pub mod sampling;
 mod scene;
+pub mod shader_math;
 
 use std::path::PathBuf;
 

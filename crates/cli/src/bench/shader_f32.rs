@@ -10,9 +10,10 @@
 //! eye and look points) minus the origin in f64, then rounded to f32; rotations as
 //! f32 quaternions from an f64 polar decomposition.
 
-use glam::{DMat4, DQuat, DVec3, Mat3, Mat4, Vec3, Vec4};
+use glam::{DMat4, DQuat, DVec3, Mat3, Mat4, Vec4};
 use shutter_core::decompose::decompose;
 use shutter_core::{CameraPath, CameraSample, Scheme};
+use shutter_render::shader_math::{look_at, quat_to_mat3, slerp, trs};
 
 /// The schemes the shader evaluates per ray (`lookup = "exact"`).
 pub const SHADER_EXACT: [Scheme; 3] = [Scheme::MatrixLerp, Scheme::LookAtLerp, Scheme::TrsSlerp];
@@ -233,60 +234,6 @@ impl F32Exact {
         };
         F32Camera { m, fov_deg }
     }
-}
-
-fn trs(rs: Mat3, t: Vec3) -> Mat4 {
-    Mat4::from_cols(
-        rs.x_axis.extend(0.0),
-        rs.y_axis.extend(0.0),
-        rs.z_axis.extend(0.0),
-        t.extend(1.0),
-    )
-}
-
-fn look_at(eye: Vec3, look: Vec3, up: Vec3) -> Mat4 {
-    let d = (look - eye).normalize();
-    let r = d.cross(up).normalize();
-    let u = r.cross(d);
-    Mat4::from_cols(
-        r.extend(0.0),
-        u.extend(0.0),
-        (-d).extend(0.0),
-        eye.extend(1.0),
-    )
-}
-
-fn sin_x_over_x(x: f32) -> f32 {
-    if 1.0 + x * x == 1.0 {
-        1.0
-    } else {
-        x.sin() / x
-    }
-}
-
-/// pbrt-v4's Slerp: θ from 2·asin(|q₁ − q₀| / 2), sin(x)/x weights.
-fn slerp(s: f32, q0: Vec4, q1: Vec4) -> Vec4 {
-    let theta = if q0.dot(q1) < 0.0 {
-        std::f32::consts::PI - 2.0 * ((q0 + q1).length() / 2.0).clamp(-1.0, 1.0).asin()
-    } else {
-        2.0 * ((q1 - q0).length() / 2.0).clamp(-1.0, 1.0).asin()
-    };
-    let sto = sin_x_over_x(theta);
-    let q = q0 * (1.0 - s) * sin_x_over_x((1.0 - s) * theta) / sto
-        + q1 * s * sin_x_over_x(s * theta) / sto;
-    q.normalize()
-}
-
-fn quat_to_mat3(q: Vec4) -> Mat3 {
-    let (x2, y2, z2) = (q.x + q.x, q.y + q.y, q.z + q.z);
-    let (xx, xy, xz) = (q.x * x2, q.x * y2, q.x * z2);
-    let (yy, yz, zz) = (q.y * y2, q.y * z2, q.z * z2);
-    let (wx, wy, wz) = (q.w * x2, q.w * y2, q.w * z2);
-    Mat3::from_cols(
-        Vec3::new(1.0 - (yy + zz), xy + wz, xz - wy),
-        Vec3::new(xy - wz, 1.0 - (xx + zz), yz + wx),
-        Vec3::new(xz + wy, yz - wx, 1.0 - (xx + yy)),
-    )
 }
 
 #[cfg(test)]
