@@ -3,25 +3,11 @@
 //! CSVs hold. Needs a Vulkan adapter (lavapipe): the GPU half runs too.
 
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// target/<profile>/shutter, next to this test's own `deps/` folder.
-fn binary() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().unwrap().parent().unwrap();
-    let bin = dir.join(format!("shutter{}", std::env::consts::EXE_SUFFIX));
-    assert!(
-        bin.exists(),
-        "{} is missing: run the tests with `cargo test --workspace` (scripts/test), which builds it",
-        bin.display()
-    );
-    bin
-}
+mod bin_common;
+use bin_common::{binary, root};
 
 /// One CSV file as rows of named cells (RFC 4180 quotes).
 struct Csv {

@@ -7,22 +7,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// target/<profile>/shutter, next to this test's own `deps/` folder.
-fn binary() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().unwrap().parent().unwrap();
-    let bin = dir.join(format!("shutter{}", std::env::consts::EXE_SUFFIX));
-    assert!(
-        bin.exists(),
-        "{} is missing: run the tests with `cargo test --workspace` (scripts/test), which builds it",
-        bin.display()
-    );
-    bin
-}
+mod bin_common;
+use bin_common::{binary, root};
 
 fn run(args: &[&str]) -> Output {
     Command::new(binary())

@@ -55,6 +55,8 @@ pub mod scene;
 pub mod scheme;
 pub mod slerp;
 pub mod table;
+#[cfg(test)]
+mod test_support;
 pub mod tolerance;
 pub mod warp;
 

@@ -100,7 +100,7 @@ pub fn sqrt(a: &DMat4) -> Result<DMat4, PathError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::linalg::affine;
+    use crate::test_support::arb_affine;
     use glam::{DMat3, DVec3, DVec4};
     use proptest::prelude::*;
 
@@ -142,35 +142,6 @@ mod tests {
         let mut nan = DMat4::IDENTITY;
         nan.w_axis.x = f64::NAN;
         assert!(matches!(sqrt(&nan), Err(PathError::NonFinite { .. })));
-    }
-
-    fn arb_affine() -> impl Strategy<Value = DMat4> {
-        (
-            prop::array::uniform3(-1.0f64..1.0),
-            0.0f64..2.8,
-            prop::array::uniform3(0.5f64..2.0),
-            prop::array::uniform3(-10.0f64..10.0),
-            prop::array::uniform3(-0.3f64..0.3),
-        )
-            .prop_filter_map("axis", |(ax, ang, sc, t, sh)| {
-                let axis = DVec3::from_array(ax).try_normalize()?;
-                let s = DMat3::from_cols(
-                    DVec3::new(sc[0], sh[0], sh[1]),
-                    DVec3::new(sh[0], sc[1], sh[2]),
-                    DVec3::new(sh[1], sh[2], sc[2]),
-                );
-                if s.determinant() <= 0.1 {
-                    return None;
-                }
-                let m = affine(
-                    &(DMat3::from_axis_angle(axis, ang) * s),
-                    DVec3::from_array(t),
-                );
-                // Only matrices with a real principal root (no eigenvalue on (−∞, 0]).
-                crate::linalg::check_principal(&DMat3::from_mat4(m))
-                    .ok()
-                    .map(|_| m)
-            })
     }
 
     proptest! {

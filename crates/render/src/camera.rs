@@ -12,7 +12,7 @@ use crate::layout::{
     LOOKUP_LINEAR, LOOKUP_NEAREST, WARP_BIAS, WARP_EASE_IN, WARP_EASE_OUT, WARP_LINEAR,
     WARP_SMOOTHSTEP,
 };
-use crate::shader_math::{look_at, quat_to_mat3, slerp, trs};
+use crate::shader_math::{key_segment, look_at, quat_to_mat3, slerp, trs};
 use crate::RenderError;
 
 /// The schemes the shader evaluates exactly (`lookup = "exact"`).
@@ -303,22 +303,6 @@ impl CameraGpu {
         (mat4(&e.world_from_camera), e.fov_deg)
     }
 
-    fn key_segment(&self, t: f32) -> (usize, f32) {
-        let n = self.keys.len();
-        if n == 1 || t <= self.keys[0].time {
-            return (0, 0.0);
-        }
-        if t >= self.keys[n - 1].time {
-            return (n - 2, 1.0);
-        }
-        let mut i = 0;
-        while !(i + 2 >= n || self.keys[i + 1].time > t) {
-            i += 1;
-        }
-        let (t0, t1) = (self.keys[i].time, self.keys[i + 1].time);
-        (i, (t - t0) / (t1 - t0))
-    }
-
     /// camera_at of camera.wgsl: warped fraction x, key time t (relative to open).
     pub fn camera_at(&self, x: f32, t: f32) -> (Mat4, f32) {
         match self.params.lookup {
@@ -363,7 +347,7 @@ impl CameraGpu {
     }
 
     fn camera_exact(&self, t: f32) -> (Mat4, f32) {
-        let (i, s) = self.key_segment(t);
+        let (i, s) = key_segment(self.keys.len(), |i| self.keys[i].time, t);
         let a = &self.keys[i];
         if self.keys.len() == 1 {
             return self.key_pose(a);

@@ -63,3 +63,21 @@ pub fn quat_to_mat3(q: Vec4) -> Mat3 {
         Vec3::new(xz + wy, yz - wx, 1.0 - (xx + yy)),
     )
 }
+
+/// key_segment of camera.wgsl: the segment i holding key time `t` among `n` keys whose
+/// times `time(i)` increase, and the local parameter s = (t − tᵢ)/(tᵢ₊₁ − tᵢ); before the
+/// first key (0, 0), after the last (n − 2, 1), and (0, 0) for a single key.
+pub fn key_segment(n: usize, time: impl Fn(usize) -> f32, t: f32) -> (usize, f32) {
+    if n == 1 || t <= time(0) {
+        return (0, 0.0);
+    }
+    if t >= time(n - 1) {
+        return (n - 2, 1.0);
+    }
+    let mut i = 0;
+    while !(i + 2 >= n || time(i + 1) > t) {
+        i += 1;
+    }
+    let (t0, t1) = (time(i), time(i + 1));
+    (i, (t - t0) / (t1 - t0))
+}

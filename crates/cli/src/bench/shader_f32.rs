@@ -13,7 +13,7 @@
 use glam::{DMat4, DQuat, DVec3, Mat3, Mat4, Vec4};
 use shutter_core::decompose::decompose;
 use shutter_core::{CameraPath, CameraSample, Scheme};
-use shutter_render::shader_math::{look_at, quat_to_mat3, slerp, trs};
+use shutter_render::shader_math::{key_segment, look_at, quat_to_mat3, slerp, trs};
 
 /// The schemes the shader evaluates per ray (`lookup = "exact"`).
 pub const SHADER_EXACT: [Scheme; 3] = [Scheme::MatrixLerp, Scheme::LookAtLerp, Scheme::TrsSlerp];
@@ -173,22 +173,6 @@ impl F32Exact {
         Some(F32Exact { scheme, keys })
     }
 
-    fn segment(&self, t: f32) -> (usize, f32) {
-        let n = self.keys.len();
-        if n == 1 || t <= self.keys[0].time {
-            return (0, 0.0);
-        }
-        if t >= self.keys[n - 1].time {
-            return (n - 2, 1.0);
-        }
-        let mut i = 0;
-        while i + 2 < n && self.keys[i + 1].time <= t {
-            i += 1;
-        }
-        let (t0, t1) = (self.keys[i].time, self.keys[i + 1].time);
-        (i, (t - t0) / (t1 - t0))
-    }
-
     fn key_pose(&self, a: &F32Key) -> F32Camera {
         let m = match self.scheme {
             Scheme::LookAtLerp => look_at(
@@ -210,7 +194,7 @@ impl F32Exact {
 
     /// `camera_exact(t)`, t in key time relative to the shutter's opening.
     pub fn eval(&self, t: f32) -> F32Camera {
-        let (i, s) = self.segment(t);
+        let (i, s) = key_segment(self.keys.len(), |i| self.keys[i].time, t);
         let a = &self.keys[i];
         if self.keys.len() == 1 {
             return self.key_pose(a);
