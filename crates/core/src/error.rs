@@ -13,6 +13,17 @@ pub enum PathError {
     /// A path with no keys.
     #[error("a camera path needs at least one key")]
     NoKeys,
+    /// A frame with no pixels.
+    #[error("image size {width}×{height}: both must be ≥ 1")]
+    EmptyFrame {
+        /// Width asked for.
+        width: u32,
+        /// Height asked for.
+        height: u32,
+    },
+    /// A camera table of 0 entries.
+    #[error("a camera table needs at least 1 entry")]
+    EmptyTable,
     /// A problem of key `key` (0-based).
     #[error("key {key}: {problem}")]
     Key {

@@ -6,9 +6,13 @@ use std::path::PathBuf;
 
 use glam::{DMat4, DVec3};
 
-use crate::{CameraPath, Lookup, Shutter};
+use crate::error::PathError;
+use crate::path::CameraPath;
+use crate::table::{CameraTable, ErrorBudget, Lookup};
+use crate::warp::Shutter;
 
-/// Image size, samples per pixel and the sampler seed.
+/// Image size, samples per pixel and the sampler seed: the one settings type of a frame,
+/// read from `[image]` and taken by the renderers.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ImageSettings {
     /// Width in pixels (≥ 1).
@@ -43,6 +47,102 @@ pub struct CameraDesc {
     pub lookup: Lookup,
     /// Error budget of `TableSize::Auto`, pixels.
     pub max_error_px: f64,
+}
+
+/// The error budget of `TableSize::Auto` when a scene file gives none, pixels.
+pub const DEFAULT_MAX_ERROR_PX: f64 = 0.05;
+
+impl CameraDesc {
+    /// A camera over `shutter`, with the default error budget
+    /// ([`DEFAULT_MAX_ERROR_PX`]) for `TableSize::Auto`.
+    #[must_use]
+    pub fn new(path: CameraPath, shutter: Shutter, table: TableSize, lookup: Lookup) -> Self {
+        CameraDesc {
+            path,
+            shutter,
+            table,
+            lookup,
+            max_error_px: DEFAULT_MAX_ERROR_PX,
+        }
+    }
+
+    /// The origin of render (camera-world) space: the eye at mid-shutter, ½(open + close).
+    /// Scenes and cameras of one frame are placed relative to it (pbrt-v4's camera-world
+    /// space), so that f32 coordinates are finest where the camera looks from.
+    #[must_use]
+    pub fn render_origin(&self) -> DVec3 {
+        let mid = 0.5 * (self.shutter.open + self.shutter.close);
+        self.path.sample(mid).world_from_camera.w_axis.truncate()
+    }
+
+    /// How rays of a `width` × `height` frame get their camera: the table policy.
+    ///
+    /// - A static path (every key the same) is one entry looked up by `nearest`, whatever
+    ///   the lookup asked, with a bound of 0 px: a static scene pays nothing for motion.
+    /// - `lookup = exact` on a moving path evaluates the path per ray
+    ///   ([`FrameTable::Exact`]); whether a renderer can is its own concern.
+    /// - `TableSize::Fixed(n)` samples n entries uniformly over the shutter (no bound is
+    ///   computed).
+    /// - `TableSize::Auto` takes the fewest entries whose bound
+    ///   ([`CameraTable::auto`]) meets `max_error_px` at this frame size.
+    ///
+    /// # Errors
+    /// [`PathError::EmptyFrame`] for a zero-sized frame, [`PathError::EmptyTable`] for a
+    /// fixed size of 0 entries; the errors of [`CameraTable::auto`].
+    pub fn frame_table(&self, width: u32, height: u32) -> Result<FrameTable, PathError> {
+        if width == 0 || height == 0 {
+            return Err(PathError::EmptyFrame { width, height });
+        }
+        let (open, close) = (self.shutter.open, self.shutter.close);
+        if self.path.is_static() {
+            return Ok(FrameTable::Table {
+                table: CameraTable::uniform(&self.path, open, close, 1),
+                lookup: Lookup::Nearest,
+                bound_px: Some(0.0),
+            });
+        }
+        if self.lookup == Lookup::Exact {
+            return Ok(FrameTable::Exact);
+        }
+        match self.table {
+            TableSize::Fixed(0) => Err(PathError::EmptyTable),
+            TableSize::Fixed(n) => Ok(FrameTable::Table {
+                table: CameraTable::uniform(&self.path, open, close, n),
+                lookup: self.lookup,
+                bound_px: None,
+            }),
+            TableSize::Auto => {
+                let budget = ErrorBudget {
+                    width,
+                    height,
+                    max_error_px: self.max_error_px,
+                };
+                let (table, bound) =
+                    CameraTable::auto(&self.path, open, close, self.lookup, budget)?;
+                Ok(FrameTable::Table {
+                    table,
+                    lookup: self.lookup,
+                    bound_px: Some(bound.max_error_px),
+                })
+            }
+        }
+    }
+}
+
+/// How the rays of one frame get their camera ([`CameraDesc::frame_table`]).
+#[derive(Clone, Debug)]
+pub enum FrameTable {
+    /// Precomputed matrices over the shutter, looked up by ray time.
+    Table {
+        /// The entries.
+        table: CameraTable,
+        /// `Nearest` or `Linear` (`Nearest` for a static path).
+        lookup: Lookup,
+        /// The bound on the ray error in pixels, where one was computed (`auto`, static).
+        bound_px: Option<f64>,
+    },
+    /// The path evaluated per ray.
+    Exact,
 }
 
 /// One triangle mesh from an OBJ file.

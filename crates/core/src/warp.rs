@@ -85,6 +85,13 @@ pub struct Shutter {
 }
 
 impl Shutter {
+    /// The shutter open over key times [0, 1] with no warp.
+    pub const UNIT: Shutter = Shutter {
+        open: 0.0,
+        close: 1.0,
+        warp: TimeWarp::Linear,
+    };
+
     /// A validated shutter.
     ///
     /// # Errors
