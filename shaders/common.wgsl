@@ -33,7 +33,7 @@ const BOX_EPSILON: f32 = 0.0001;
 // |x| <= this is treated as zero when inverting a direction (obvhs ray.rs safe_inverse).
 const INVERSE_EPSILON: f32 = 1.1920929e-7;
 const PI: f32 = 3.14159265358979323846;
-const INFINITY: f32 = 3.40282347e+38;
+const NO_HIT_DISTANCE: f32 = 3.40282347e+38;
 
 // FrameParams.mode
 const MODE_SHADE: u32 = 0u;
@@ -171,7 +171,7 @@ struct TraceHit {
 @group(1) @binding(3) var<storage, read> camera_keys: array<ExactKey>;
 // Pass: one dispatch (dynamic offset into the pass table) and the tile's accumulators.
 @group(2) @binding(0) var<uniform> pass_params: PassParams;
-// rgb: sum of samples; w: distance of sample 0's hit (INFINITY on a miss).
+// rgb: sum of samples; w: distance of sample 0's hit (NO_HIT_DISTANCE on a miss).
 @group(2) @binding(1) var<storage, read_write> accum: array<vec4<f32>>;
 // Primitive slot hit by sample 0 (MISS, or LIGHT_HIT_BIT | light).
 @group(2) @binding(2) var<storage, read_write> first_hit: array<u32>;

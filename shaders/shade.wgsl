@@ -12,21 +12,21 @@ struct Radiance {
     primitive: u32,
 }
 
-// Distance to a light's rectangle along the ray, or INFINITY (front side only).
+// Distance to a light's rectangle along the ray, or NO_HIT_DISTANCE (front side only).
 fn intersect_light(light: AreaLight, ray: TraversalRay, tmax: f32) -> f32 {
     let denom = dot(light.normal.xyz, ray.direction);
     if denom >= 0.0 {
-        return INFINITY;
+        return NO_HIT_DISTANCE;
     }
     let t = dot(light.corner - ray.origin, light.normal.xyz) / denom;
     if !(t > 0.0 && t < tmax) {
-        return INFINITY;
+        return NO_HIT_DISTANCE;
     }
     let q = ray.origin + ray.direction * t - light.corner;
     let a = dot(q, light.edge_u.xyz) / dot(light.edge_u.xyz, light.edge_u.xyz);
     let b = dot(q, light.edge_v.xyz) / dot(light.edge_v.xyz, light.edge_v.xyz);
     if a < 0.0 || a > 1.0 || b < 0.0 || b > 1.0 {
-        return INFINITY;
+        return NO_HIT_DISTANCE;
     }
     return t;
 }
@@ -43,11 +43,11 @@ fn shadow_offset(p: vec3<f32>) -> f32 {
 fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u32) -> Radiance {
     var ray = make_traversal_ray(origin, direction);
     let light_count = select(0u, frame.light_count, (SCENE_LIGHTS & 1u) != 0u);
-    var tmax = INFINITY;
+    var tmax = NO_HIT_DISTANCE;
     var any_hit = false;
     // 0: the camera ray; 1: the sun's shadow ray; 2 + k: area light k's.
     var stage = 0u;
-    var t = INFINITY;
+    var t = NO_HIT_DISTANCE;
     var primitive = MISS;
     var n = vec3<f32>(0.0);
     var p_shadow = vec3<f32>(0.0);
@@ -72,7 +72,7 @@ fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u
                 return Radiance(lights[light_hit].emission.xyz, t, LIGHT_HIT_BIT | light_hit);
             }
             if primitive == MISS {
-                return Radiance(frame.sky.xyz, INFINITY, MISS);
+                return Radiance(frame.sky.xyz, NO_HIT_DISTANCE, MISS);
             }
             let tri = triangles[primitive];
             let material = materials[tri.material];
@@ -99,7 +99,7 @@ fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u
                     let cos_s = dot(n, frame.sun_direction.xyz);
                     if cos_s > 0.0 {
                         ray = make_traversal_ray(p_shadow, frame.sun_direction.xyz);
-                        tmax = INFINITY;
+                        tmax = NO_HIT_DISTANCE;
                         unoccluded = brdf * frame.sun_irradiance.xyz * cos_s;
                         next = true;
                         break;

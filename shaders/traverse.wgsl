@@ -102,30 +102,30 @@ fn intersect_node(index: u32, ray: TraversalRay, tmax: f32) -> vec4<u32> {
     return vec4<u32>(hit_mask, q1.x, q1.y, q0.w >> 24u);
 }
 
-// Möller–Trumbore (1997); the distance if tmin < t < tmax, else INFINITY.
+// Möller–Trumbore (1997); the distance if tmin < t < tmax, else NO_HIT_DISTANCE.
 // CPU twin: crates/render/src/cpu.rs intersect_triangle.
 fn intersect_triangle(tri: Triangle, ray: TraversalRay, tmax: f32) -> f32 {
     let pvec = cross(ray.direction, tri.e2);
     let det = dot(tri.e1, pvec);
     if det == 0.0 {
-        return INFINITY;
+        return NO_HIT_DISTANCE;
     }
     let inv_det = 1.0 / det;
     let tvec = ray.origin - tri.v0;
     let u = dot(tvec, pvec) * inv_det;
     if u < 0.0 || u > 1.0 {
-        return INFINITY;
+        return NO_HIT_DISTANCE;
     }
     let qvec = cross(tvec, tri.e1);
     let v = dot(ray.direction, qvec) * inv_det;
     if v < 0.0 || u + v > 1.0 {
-        return INFINITY;
+        return NO_HIT_DISTANCE;
     }
     let t = dot(tri.e2, qvec) * inv_det;
     if t > 0.0 && t < tmax {
         return t;
     }
-    return INFINITY;
+    return NO_HIT_DISTANCE;
 }
 
 // Traverse for the closest hit (any_hit = false) or for any hit before tmax (any_hit = true).

@@ -418,3 +418,27 @@ fn no_vulkan_adapter_falls_back_to_the_cpu_with_a_notice() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("mesa-vulkan-drivers"), "{}", stderr(&o));
 }
+
+/// A GPU render without a desktop session (no XDG_RUNTIME_DIR, as in CI or over ssh)
+/// prints its one closing line and nothing that reads as a failure.
+#[test]
+fn a_successful_render_prints_no_error_lines() {
+    let d = scratch("quiet");
+    let scene = small_scene(&d, "");
+    let out = d.join("q.png");
+    let o = Command::new(binary())
+        .args(["render", s(&scene), "-o", s(&out)])
+        .current_dir(root())
+        .env_remove("XDG_RUNTIME_DIR")
+        .env_remove("NODEVICE_SELECT")
+        .output()
+        .unwrap();
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        !err.contains("error:"),
+        "a successful render printed:\n{err}"
+    );
+    assert_eq!(err.trim().lines().count(), 1, "one closing line:\n{err}");
+    assert!(err.contains("wrote"), "{err}");
+}

@@ -422,10 +422,9 @@ fn image_4096() {
     let s = settings(w, h, 1);
     let (g, r) = gpu();
     let mut calls = Vec::new();
+    let job = job(&scene, &camera, &s);
     let img = r
-        .render(&g.device, &g.queue, &scene, &camera, &s, &mut |d, t| {
-            calls.push((d, t))
-        })
+        .render(&g.device, &g.queue, &job, &mut |d, t| calls.push((d, t)))
         .unwrap();
     assert_eq!(img.rgb.len(), (w * h) as usize);
     assert!(calls.len() > 2, "progress is reported per pass: {calls:?}");
@@ -436,7 +435,7 @@ fn image_4096() {
     let mut checked = 0;
     for y in [0, 511, 512, 1023, 1024, 2047, 2048, 2560, 3583, 3584, 4095] {
         for x in (0..w).step_by(61) {
-            let (c, d, p) = shutter_render::render_cpu_pixel(&scene, &camera, &s, x, y).unwrap();
+            let (c, d, p) = shutter_render::render_cpu_pixel(&job, x, y).unwrap();
             let i = (y * w + x) as usize;
             let close = (0..3).all(|k| (img.rgb[i][k] - c[k]).abs() <= 2e-3 + 0.01 * c[k].abs());
             if !(close

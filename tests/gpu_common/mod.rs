@@ -9,7 +9,7 @@ use glam::{DMat4, DVec3};
 use shutter_core::scene::{AreaLight, CameraDesc, Sun, TableSize};
 use shutter_core::{CameraPath, Key, LookAt, Lookup, Pose, Scheme, Shutter, TimeWarp};
 use shutter_render::{
-    FrameCamera, Gpu, GpuRenderer, Image, Lighting, Material, RenderSettings, Scene,
+    FrameCamera, Gpu, GpuRenderer, Image, ImageSettings, Lighting, Material, RenderJob, Scene,
 };
 
 /// The device and kernels, made once per test binary. A missing adapter fails the test.
@@ -24,17 +24,30 @@ pub fn gpu() -> &'static (Gpu, GpuRenderer) {
     })
 }
 
+/// The job of a render (the camera must fit the settings).
+pub fn job<'a>(
+    scene: &'a Scene,
+    camera: &'a FrameCamera,
+    settings: &ImageSettings,
+) -> RenderJob<'a> {
+    RenderJob::new(scene, camera, settings).unwrap_or_else(|e| panic!("render job: {e}"))
+}
+
 /// Render on the GPU.
-pub fn render_gpu(scene: &Scene, camera: &FrameCamera, settings: &RenderSettings) -> Image {
+pub fn render_gpu(scene: &Scene, camera: &FrameCamera, settings: &ImageSettings) -> Image {
     let (g, r) = gpu();
-    r.render(&g.device, &g.queue, scene, camera, settings, &mut |_, _| {})
-        .unwrap_or_else(|e| panic!("GPU render: {e}"))
+    r.render(
+        &g.device,
+        &g.queue,
+        &job(scene, camera, settings),
+        &mut |_, _| {},
+    )
+    .unwrap_or_else(|e| panic!("GPU render: {e}"))
 }
 
 /// Render on the CPU.
-pub fn render_cpu(scene: &Scene, camera: &FrameCamera, settings: &RenderSettings) -> Image {
-    shutter_render::render_cpu(scene, camera, settings, &mut |_, _| {})
-        .unwrap_or_else(|e| panic!("CPU render: {e}"))
+pub fn render_cpu(scene: &Scene, camera: &FrameCamera, settings: &ImageSettings) -> Image {
+    shutter_render::render_cpu(&job(scene, camera, settings), &mut |_, _| {})
 }
 
 /// Two triangles: corner, corner + u, corner + u + v, corner + v.
@@ -289,8 +302,8 @@ pub fn assert_images_close(
 }
 
 /// Settings shorthand.
-pub fn settings(width: u32, height: u32, spp: u32) -> RenderSettings {
-    RenderSettings {
+pub fn settings(width: u32, height: u32, spp: u32) -> ImageSettings {
+    ImageSettings {
         width,
         height,
         spp,

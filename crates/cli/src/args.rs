@@ -1,8 +1,11 @@
-//! Command-line arguments.
+//! Command-line arguments: clap derive, with typed value parsers so that `--help` lists
+//! the schemes and lookups and a bad value is refused before any work.
 
 use std::path::PathBuf;
 
+use clap::builder::{PossibleValue, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
+use shutter_core::scene::{TableSize, MAX_IMAGE_SIDE, MAX_TABLE_ENTRIES};
 use shutter_core::{Lookup, Scheme};
 
 /// Shutter: camera motion blur done right, fast, and measured.
@@ -29,21 +32,105 @@ pub enum Command {
     Bench(crate::bench::BenchArgs),
 }
 
+/// A value parser over the names a type parses from (`FromStr`), which lists them as the
+/// possible values in `--help` and keeps the type's own message for a bad one.
+#[derive(Clone)]
+pub struct Named<T: 'static> {
+    names: Vec<&'static str>,
+    _marker: std::marker::PhantomData<fn() -> T>,
+}
+
+impl<T> TypedValueParser for Named<T>
+where
+    T: std::str::FromStr + Clone + Send + Sync + 'static,
+    T::Err: Into<Box<dyn std::error::Error + Send + Sync + 'static>>,
+{
+    type Value = T;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        arg: Option<&clap::Arg>,
+        value: &std::ffi::OsStr,
+    ) -> Result<T, clap::Error> {
+        clap::builder::StringValueParser::new()
+            .try_map(|s| s.parse::<T>())
+            .parse_ref(cmd, arg, value)
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
+        Some(Box::new(self.names.iter().map(PossibleValue::new)))
+    }
+}
+
+fn scheme_parser() -> Named<Scheme> {
+    Named {
+        names: Scheme::ALL.map(Scheme::name).to_vec(),
+        _marker: std::marker::PhantomData,
+    }
+}
+
+fn lookup_parser() -> Named<Lookup> {
+    Named {
+        names: [Lookup::Nearest, Lookup::Linear, Lookup::Exact]
+            .map(Lookup::name)
+            .to_vec(),
+        _marker: std::marker::PhantomData,
+    }
+}
+
+/// `--size WxH`, each side in 1..=MAX_IMAGE_SIDE.
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let parse = || -> Option<(u32, u32)> {
+        let (w, h) = s.split_once(['x', 'X'])?;
+        Some((w.trim().parse().ok()?, h.trim().parse().ok()?))
+    };
+    let max = MAX_IMAGE_SIDE;
+    match parse() {
+        Some((w, h)) if (1..=max).contains(&w) && (1..=max).contains(&h) => Ok((w, h)),
+        _ => Err(format!(
+            "--size `{s}`: expected WxH with each side in 1..={max}, e.g. 640x480"
+        )),
+    }
+}
+
+/// `--table auto` or a number of entries in 1..=MAX_TABLE_ENTRIES.
+fn parse_table(t: &str) -> Result<TableSize, String> {
+    match t {
+        "auto" => Ok(TableSize::Auto),
+        n => match n.parse::<usize>() {
+            Ok(n) if (1..=MAX_TABLE_ENTRIES).contains(&n) => Ok(TableSize::Fixed(n)),
+            _ => Err(format!(
+                "--table `{t}`: expected `auto` or a number of entries in 1..={MAX_TABLE_ENTRIES}"
+            )),
+        },
+    }
+}
+
+/// `--spp N` in 1..=MAX_SPP.
+fn parse_spp(s: &str) -> Result<u32, String> {
+    let max = shutter_core::scene::MAX_SPP;
+    match s.parse::<u32>() {
+        Ok(n) if (1..=max).contains(&n) => Ok(n),
+        _ => Err(format!("--spp {s}: expected 1..={max}")),
+    }
+}
+
 /// Options shared by `render` and `compare`.
 #[derive(Args, Debug, Clone)]
 pub struct Overrides {
     /// Samples per pixel (overrides [image].spp).
-    #[arg(long)]
+    #[arg(long, value_parser = parse_spp)]
     pub spp: Option<u32>,
     /// Table entries: a number or `auto` (overrides [camera].table).
-    #[arg(long)]
-    pub table: Option<String>,
-    /// Camera lookup: nearest, linear or exact (overrides [camera].lookup).
-    #[arg(long)]
+    #[arg(long, value_parser = parse_table)]
+    pub table: Option<TableSize>,
+    /// Camera lookup (overrides [camera].lookup).
+    #[arg(long, value_parser = lookup_parser())]
     pub lookup: Option<Lookup>,
     /// Image size WxH (overrides [image].width and height).
-    #[arg(long, allow_hyphen_values = true)]
-    pub size: Option<String>,
+    #[arg(long, value_name = "WxH", allow_hyphen_values = true, value_parser = parse_size)]
+    pub size: Option<(u32, u32)>,
     /// Use the CPU reference tracer instead of the GPU.
     #[arg(long)]
     pub cpu: bool,
@@ -58,7 +145,7 @@ pub struct RenderArgs {
     #[arg(short, long, default_value = "out.png")]
     pub output: PathBuf,
     /// Interpolation scheme (overrides [camera].scheme).
-    #[arg(long)]
+    #[arg(long, value_parser = scheme_parser())]
     pub scheme: Option<Scheme>,
     /// Shared overrides.
     #[command(flatten)]
@@ -84,12 +171,51 @@ pub struct PathArgs {
     /// The scene file (only its [camera] table is read).
     pub scene: PathBuf,
     /// Interpolation scheme (overrides [camera].scheme).
-    #[arg(long)]
+    #[arg(long, value_parser = scheme_parser())]
     pub scheme: Option<Scheme>,
     /// Comma-separated key times (default: every key time and the midpoints between).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = parse_time)]
     pub times: Option<Vec<f64>>,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+}
+
+/// A finite key time.
+fn parse_time(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(t) if t.is_finite() => Ok(t),
+        Ok(t) => Err(format!("--times: {t} is not a finite time")),
+        Err(_) => Err(format!("--times: `{s}` is not a number")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn help_lists_schemes_and_lookups() {
+        let help = Cli::command()
+            .find_subcommand_mut("render")
+            .unwrap()
+            .render_long_help()
+            .to_string();
+        let schemes = Scheme::ALL.map(Scheme::name);
+        for name in schemes.iter().chain(&["nearest", "linear", "exact"]) {
+            assert!(help.contains(name), "`{name}` missing from --help:\n{help}");
+        }
+    }
+
+    #[test]
+    fn value_parsers_refuse_with_the_flag_named() {
+        assert_eq!(parse_size("640x480"), Ok((640, 480)));
+        assert!(parse_size("0x3").unwrap_err().contains("--size"));
+        assert_eq!(parse_table("auto"), Ok(TableSize::Auto));
+        assert_eq!(parse_table("7"), Ok(TableSize::Fixed(7)));
+        assert!(parse_table("0").unwrap_err().contains("--table"));
+        assert!(parse_spp("0").unwrap_err().contains("--spp"));
+        assert!(parse_time("inf").unwrap_err().contains("--times"));
+    }
 }

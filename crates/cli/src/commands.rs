@@ -1,20 +1,17 @@
 //! The subcommands: argument handling and messages; the work is in the libraries.
 
-use std::io::IsTerminal;
 use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use indicatif::{ProgressBar, ProgressStyle};
-use shutter_core::scene::{load_camera, load_scene, SceneDesc, TableSize};
-use shutter_core::{CameraPath, Scheme};
-use shutter_render::{
-    render_cpu, write_image, FrameCamera, Gpu, GpuRenderer, Image, RenderError, RenderSettings,
-    Scene,
-};
+use shutter_core::scene::{load_camera, load_scene, SceneDesc};
+use shutter_core::{CameraPath, Lookup, Scheme};
+use shutter_render::{write_image, FrameCamera, Gpu, RenderJob, Scene};
 
 use crate::args::{Cli, Command, CompareArgs, Overrides, PathArgs, RenderArgs};
-use crate::{bad, grid};
+use crate::device::Device;
+use crate::error::{bad, is_bad_input, render_error};
+use crate::grid;
 
 /// Run one command.
 pub fn run(cli: Cli) -> Result<()> {
@@ -27,77 +24,21 @@ pub fn run(cli: Cli) -> Result<()> {
     }
 }
 
-/// True for renderer errors caused by the user's input (exit code 2).
-fn is_bad_input(e: &RenderError) -> bool {
-    match e {
-        RenderError::Mesh { .. }
-        | RenderError::Scene(_)
-        | RenderError::Output { .. }
-        | RenderError::Camera(_)
-        | RenderError::ExactUnsupported { .. }
-        | RenderError::Settings(_) => true,
-        RenderError::NoAdapter(_) | RenderError::Gpu(_) => false,
-    }
-}
-
-/// A renderer error, marked as bad input where it is the input's fault.
-fn render_error(e: RenderError) -> anyhow::Error {
-    if is_bad_input(&e) {
-        bad(e)
-    } else {
-        anyhow::Error::new(e)
-    }
-}
-
-fn parse_size(s: &str) -> Result<(u32, u32)> {
-    let parse = || -> Option<(u32, u32)> {
-        let (w, h) = s.split_once(['x', 'X'])?;
-        Some((w.trim().parse().ok()?, h.trim().parse().ok()?))
-    };
-    let max = shutter_core::scene::MAX_IMAGE_SIDE;
-    match parse() {
-        Some((w, h)) if (1..=max).contains(&w) && (1..=max).contains(&h) => Ok((w, h)),
-        _ => Err(bad(anyhow::anyhow!(
-            "--size `{s}`: expected WxH with each side in 1..={max}, e.g. 640x480"
-        ))),
-    }
-}
-
-/// Apply command-line overrides to a scene.
+/// Apply command-line overrides to a scene (each already checked by its value parser).
 fn apply_overrides(scene: &mut SceneDesc, scheme: Option<Scheme>, o: &Overrides) -> Result<()> {
     if let Some(s) = scheme {
         scene.camera.path = with_scheme(&scene.camera.path, s)?;
     }
     if let Some(spp) = o.spp {
-        if !(1..=shutter_core::scene::MAX_SPP).contains(&spp) {
-            return Err(bad(anyhow::anyhow!(
-                "--spp {spp}: expected 1..={}",
-                shutter_core::scene::MAX_SPP
-            )));
-        }
         scene.image.spp = spp;
     }
-    if let Some(t) = &o.table {
-        scene.camera.table = match t.as_str() {
-            "auto" => TableSize::Auto,
-            n => match n.parse::<usize>() {
-                Ok(n) if (1..=shutter_core::scene::MAX_TABLE_ENTRIES).contains(&n) => {
-                    TableSize::Fixed(n)
-                }
-                _ => {
-                    return Err(bad(anyhow::anyhow!(
-                        "--table `{t}`: expected `auto` or a number of entries in 1..={}",
-                        shutter_core::scene::MAX_TABLE_ENTRIES
-                    )))
-                }
-            },
-        };
+    if let Some(t) = o.table {
+        scene.camera.table = t;
     }
     if let Some(l) = o.lookup {
         scene.camera.lookup = l;
     }
-    if let Some(s) = &o.size {
-        let (w, h) = parse_size(s)?;
+    if let Some((w, h)) = o.size {
         scene.image.width = w;
         scene.image.height = h;
     }
@@ -143,101 +84,9 @@ fn check_output(out: &Path, allowed: &[&str]) -> Result<()> {
     Ok(())
 }
 
-/// The device a render runs on.
-enum Device {
-    Gpu(Box<(Gpu, GpuRenderer)>),
-    Cpu,
-}
-
-impl Device {
-    fn open(force_cpu: bool) -> Result<Device> {
-        if force_cpu {
-            return Ok(Device::Cpu);
-        }
-        match Gpu::new() {
-            Ok(gpu) => {
-                let r = GpuRenderer::new(&gpu.device).map_err(render_error)?;
-                Ok(Device::Gpu(Box::new((gpu, r))))
-            }
-            Err(RenderError::NoAdapter(msg)) => {
-                // The message names the driver package to install (mesa-vulkan-drivers).
-                eprintln!(
-                    "notice: no Vulkan adapter: {msg}. Rendering on the CPU reference tracer instead."
-                );
-                Ok(Device::Cpu)
-            }
-            Err(e) => Err(render_error(e)),
-        }
-    }
-
-    fn name(&self) -> String {
-        match self {
-            Device::Gpu(g) => format!("{} ({:?})", g.0.adapter_info.name, g.0.adapter_info.backend),
-            Device::Cpu => format!(
-                "CPU reference tracer, {} threads",
-                std::thread::available_parallelism().map_or(1, |n| n.get())
-            ),
-        }
-    }
-
-    fn render(
-        &self,
-        scene: &Scene,
-        camera: &FrameCamera,
-        settings: &RenderSettings,
-        label: &str,
-    ) -> Result<Image> {
-        let bar = progress_bar(label, u64::from(settings.spp));
-        let mut progress = |done: u64, total: u64| {
-            bar.set_length(total);
-            bar.set_position(done);
-        };
-        let image = match self {
-            Device::Gpu(g) => {
-                let (gpu, r) = &**g;
-                r.render(
-                    &gpu.device,
-                    &gpu.queue,
-                    scene,
-                    camera,
-                    settings,
-                    &mut progress,
-                )
-            }
-            Device::Cpu => render_cpu(scene, camera, settings, &mut progress),
-        }
-        .map_err(render_error)?;
-        bar.finish_and_clear();
-        Ok(image)
-    }
-}
-
-fn progress_bar(label: &str, len: u64) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(len);
-    bar.set_style(
-        ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% {elapsed_precise} eta {eta}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar())
-            .progress_chars("=> "),
-    );
-    bar.set_message(label.to_string());
-    bar
-}
-
-fn settings_of(scene: &SceneDesc) -> RenderSettings {
-    RenderSettings {
-        width: scene.image.width,
-        height: scene.image.height,
-        spp: scene.image.spp,
-        seed: scene.image.seed,
-    }
-}
-
-fn describe_table(camera: &FrameCamera, lookup: shutter_core::Lookup) -> String {
+fn describe_table(camera: &FrameCamera, lookup: Lookup) -> String {
     match (lookup, camera.error_bound_px()) {
-        (shutter_core::Lookup::Exact, _) => "camera exact (evaluated per ray)".to_string(),
+        (Lookup::Exact, _) => "camera exact (evaluated per ray)".to_string(),
         (_, Some(b)) => format!(
             "camera table {} entries ({lookup}), error bound {b:.3e} px",
             camera.table_len()
@@ -255,12 +104,13 @@ fn render(a: RenderArgs) -> Result<()> {
     let mut desc = load(&a.scene)?;
     apply_overrides(&mut desc, a.scheme, &a.overrides)?;
     let scene = Scene::load(&desc).map_err(render_error)?;
-    let settings = settings_of(&desc);
+    let settings = desc.image;
     let camera =
         FrameCamera::new(&desc.camera, settings.width, settings.height).map_err(render_error)?;
+    let job = RenderJob::new(&scene, &camera, &settings).map_err(render_error)?;
     let device = Device::open(a.overrides.cpu)?;
     let start = Instant::now();
-    let image = device.render(&scene, &camera, &settings, "render")?;
+    let image = device.render(&job, "render")?;
     let seconds = start.elapsed().as_secs_f64();
     write_image(&image, &a.output).map_err(render_error)?;
     let rays = f64::from(settings.width) * f64::from(settings.height) * f64::from(settings.spp);
@@ -283,7 +133,7 @@ fn compare(a: CompareArgs) -> Result<()> {
     let mut desc = load(&a.scene)?;
     apply_overrides(&mut desc, None, &a.overrides)?;
     let scene = Scene::load(&desc).map_err(render_error)?;
-    let settings = settings_of(&desc);
+    let settings = desc.image;
     let device = Device::open(a.overrides.cpu)?;
     let start = Instant::now();
     let mut tiles = Vec::new();
@@ -296,12 +146,11 @@ fn compare(a: CompareArgs) -> Result<()> {
                 match FrameCamera::new(&camera_desc, settings.width, settings.height) {
                     Err(e) if is_bad_input(&e) => grid::Tile::Refused(e.to_string()),
                     Err(e) => return Err(e.into()),
-                    Ok(camera) => grid::Tile::Image(device.render(
-                        &scene,
-                        &camera,
-                        &settings,
-                        scheme.name(),
-                    )?),
+                    Ok(camera) => {
+                        let job =
+                            RenderJob::new(&scene, &camera, &settings).map_err(render_error)?;
+                        grid::Tile::Image(device.render(&job, scheme.name())?)
+                    }
                 }
             }
         };
@@ -329,14 +178,7 @@ fn path(a: PathArgs) -> Result<()> {
         None => camera.path,
     };
     let times = match a.times {
-        Some(t) => {
-            if let Some(bad_t) = t.iter().find(|t| !t.is_finite()) {
-                return Err(bad(anyhow::anyhow!(
-                    "--times: {bad_t} is not a finite time"
-                )));
-            }
-            t
-        }
+        Some(t) => t,
         None => {
             let k: Vec<f64> = path.keys().iter().map(|k| k.time).collect();
             let mut t = vec![k[0]];

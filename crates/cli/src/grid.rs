@@ -5,7 +5,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use shutter_core::Scheme;
-use shutter_render::Image;
+use shutter_render::{rmse, srgb8, write_atomic, Image};
 
 use crate::font::{draw_text, CELL_H, CELL_W};
 
@@ -30,28 +30,6 @@ pub struct Picture {
 /// Amplification of the difference images, so that sub-percent differences show.
 pub const DIFF_GAIN: f32 = 4.0;
 
-fn srgb8(linear: f32) -> u8 {
-    let c = linear.clamp(0.0, 1.0);
-    let s = if c <= 0.003_130_8 {
-        12.92 * c
-    } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
-    };
-    (s * 255.0 + 0.5) as u8
-}
-
-/// Root-mean-square difference of two images' linear RGB (display-clamped to [0, 1]).
-pub fn rmse(a: &Image, b: &Image) -> f64 {
-    let sum: f64 = a
-        .rgb
-        .iter()
-        .zip(&b.rgb)
-        .flat_map(|(p, q)| (0..3).map(move |c| p[c].clamp(0.0, 1.0) - q[c].clamp(0.0, 1.0)))
-        .map(|d| f64::from(d) * f64::from(d))
-        .sum();
-    (sum / (a.rgb.len() * 3).max(1) as f64).sqrt()
-}
-
 fn wrap(text: &str, cols: usize) -> Vec<String> {
     let mut lines = Vec::new();
     let mut line = String::new();
@@ -70,7 +48,8 @@ fn wrap(text: &str, cols: usize) -> Vec<String> {
     lines
 }
 
-/// Lay the tiles out: row 1 the renders, row 2 |render − reference| × [`DIFF_GAIN`].
+/// Lay the tiles out: row 1 the renders, row 2 |render − reference| × [`DIFF_GAIN`]
+/// (linear, unclamped, then encoded like the renders), labelled with the unclamped RMSE.
 ///
 /// # Errors
 /// When no tile holds an image (nothing to size the grid by).
@@ -134,7 +113,9 @@ pub fn compose(tiles: &[(Scheme, Tile)], reference: Scheme) -> Result<Picture> {
                             let q = r.rgb[(y * r.width + x) as usize];
                             let o = (((y_diff + y) * width + x0 + x) * 3) as usize;
                             for c in 0..3 {
-                                let d = (p[c].clamp(0.0, 1.0) - q[c].clamp(0.0, 1.0)).abs();
+                                // Unclamped: a difference in an emitter or a sky
+                                // above 1 shows; srgb8 clamps the display only.
+                                let d = (p[c] - q[c]).abs();
                                 rgb[o + c] = srgb8(d * DIFF_GAIN);
                             }
                         }
@@ -158,39 +139,23 @@ pub fn compose(tiles: &[(Scheme, Tile)], reference: Scheme) -> Result<Picture> {
     Ok(Picture { width, height, rgb })
 }
 
-/// Write a PNG through a temporary file in the same folder, renamed at the end, so a
-/// failure leaves no partial file and overwrites nothing.
+/// Write the picture as a PNG, whole or not at all ([`write_atomic`]).
 ///
 /// # Errors
-/// When encoding or writing fails.
+/// When encoding or writing fails (the message names the file).
 pub fn write_png_atomic(p: &Picture, out: &Path) -> Result<()> {
-    let dir = out
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = out.file_name().context("output has no file name")?;
-    let tmp = dir.join(format!(
-        ".{}.{}.tmp",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = image::save_buffer_with_format(
-        &tmp,
-        &p.rgb,
-        p.width,
-        p.height,
-        image::ExtendedColorType::Rgb8,
-        image::ImageFormat::Png,
-    )
-    .with_context(|| format!("{}: writing the grid", out.display()))
-    .and_then(|()| {
-        std::fs::rename(&tmp, out)
-            .with_context(|| format!("{}: renaming into place", out.display()))
-    });
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
+    write_atomic(out, |tmp| {
+        image::save_buffer_with_format(
+            tmp,
+            &p.rgb,
+            p.width,
+            p.height,
+            image::ExtendedColorType::Rgb8,
+            image::ImageFormat::Png,
+        )
+        .map_err(|e| format!("writing the grid: {e}"))
+    })
+    .map_err(anyhow::Error::new)
 }
 
 #[cfg(test)]

@@ -6,33 +6,43 @@
 mod args;
 mod bench;
 mod commands;
+mod device;
+mod error;
 mod font;
 mod grid;
 
 use std::process::ExitCode;
 
+use clap::error::ErrorKind;
 use clap::Parser;
 
-/// An error caused by the user's input: exit code 2.
-#[derive(Debug)]
-pub struct BadInput(pub anyhow::Error);
+use error::BadInput;
 
-impl std::fmt::Display for BadInput {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{:#}", self.0)
+/// Mesa's Vulkan device-selection layer (`VK_LAYER_MESA_device_select`, installed with
+/// lavapipe) connects to a Wayland display to rank GPUs, and libwayland prints
+/// `error: XDG_RUNTIME_DIR is invalid or not set` when there is no session: a line a user
+/// reads as a failure of a render that succeeded. Without a session there is no display
+/// GPU to prefer, so the layer is switched off by its own variable, `NODEVICE_SELECT`;
+/// wgpu picks the adapter itself either way.
+fn quiet_device_select() {
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none()
+        && std::env::var_os("NODEVICE_SELECT").is_none()
+    {
+        // Called first thing in main, before any thread exists.
+        std::env::set_var("NODEVICE_SELECT", "1");
     }
 }
 
-impl std::error::Error for BadInput {}
-
-/// Wrap an error as bad input.
-pub fn bad(e: impl Into<anyhow::Error>) -> anyhow::Error {
-    anyhow::Error::new(BadInput(e.into()))
-}
-
 fn main() -> ExitCode {
+    quiet_device_select();
     let cli = match args::Cli::try_parse() {
         Ok(c) => c,
+        Err(e) if e.kind() == ErrorKind::ValueValidation => {
+            // A value our parsers refused: the one line that names the flag and why.
+            let text = e.render().to_string();
+            eprintln!("{}", text.lines().next().unwrap_or_default());
+            return ExitCode::from(2);
+        }
         Err(e) => {
             let code = if e.use_stderr() { 2 } else { 0 };
             let _ = e.print();

@@ -20,8 +20,8 @@ use glam::{DMat4, DVec3};
 use obvhs::BvhBuildParams;
 use shutter_core::scene::{AreaLight, CameraDesc, TableSize};
 use shutter_core::{CameraPath, Key, LookAt, Lookup, Pose, Scheme, Shutter, TimeWarp};
-use shutter_render::layout::{MODE_PRIMARY, MODE_SHADE};
-use shutter_render::{FrameCamera, Gpu, GpuRenderer, Lighting, Material, RenderSettings, Scene};
+use shutter_render::{FrameCamera, Gpu, GpuRenderer, Lighting, Material, Scene};
+use shutter_render::{ImageSettings, RenderJob, RenderMode};
 
 const W: u32 = 640;
 const H: u32 = 480;
@@ -93,27 +93,25 @@ impl Bench<'_> {
         scene: &Scene,
         cam: &FrameCamera,
         spp: u32,
-        mode: u32,
+        mode: RenderMode,
         runs: usize,
     ) -> Duration {
         let prepared = self.renderer.prepare(&self.gpu.device, scene);
-        let s = RenderSettings {
+        let s = ImageSettings {
             width: W,
             height: H,
             spp,
             seed: 1,
         };
+        let job = RenderJob::new(scene, cam, &s).expect("job").with_mode(mode);
         let run = || {
             let t = Instant::now();
             self.renderer
                 .render_prepared(
                     &self.gpu.device,
                     &self.gpu.queue,
-                    scene,
                     &prepared,
-                    cam,
-                    &s,
-                    mode,
+                    &job,
                     &mut |_, _| {},
                 )
                 .expect("GPU render");
@@ -137,15 +135,16 @@ impl Bench<'_> {
     }
 }
 
-fn cpu_time(scene: &Scene, cam: &FrameCamera, spp: u32, mode: u32) -> Duration {
-    let s = RenderSettings {
+fn cpu_time(scene: &Scene, cam: &FrameCamera, spp: u32, mode: RenderMode) -> Duration {
+    let s = ImageSettings {
         width: W,
         height: H,
         spp,
         seed: 1,
     };
     let t = Instant::now();
-    shutter_render::render_cpu_mode(scene, cam, &s, mode, &mut |_, _| {}).expect("CPU render");
+    let job = RenderJob::new(scene, cam, &s).expect("job").with_mode(mode);
+    shutter_render::render_cpu(&job, &mut |_, _| {});
     t.elapsed()
 }
 
@@ -225,7 +224,7 @@ fn main() {
             let t = Instant::now();
             let scene = dragon_scene(params);
             let build = t.elapsed();
-            let frame = bench.gpu_time(&scene, &still, 4, MODE_PRIMARY, runs);
+            let frame = bench.gpu_time(&scene, &still, 4, RenderMode::Primary, runs);
             let mrays = rate(u64::from(W * H) * 4, frame);
             println!(
                 "| {name} | {:.3} | {} | {mrays:.2} | {:.2} |",
@@ -243,14 +242,17 @@ fn main() {
             .render(
                 &gpu.device,
                 &gpu.queue,
-                &scene,
-                &still,
-                &RenderSettings {
-                    width: W,
-                    height: H,
-                    spp: 1,
-                    seed: 1,
-                },
+                &RenderJob::new(
+                    &scene,
+                    &still,
+                    &ImageSettings {
+                        width: W,
+                        height: H,
+                        spp: 1,
+                        seed: 1,
+                    },
+                )
+                .expect("job"),
                 &mut |_, _| {},
             )
             .unwrap();
@@ -264,8 +266,8 @@ fn main() {
     let rounds = if quick { 1 } else { 5 };
     let (g, c) = interleaved(
         rounds,
-        || bench.gpu_time(&scene, &still, spp, MODE_PRIMARY, 1),
-        || cpu_time(&scene, &still, cpu_spp, MODE_PRIMARY),
+        || bench.gpu_time(&scene, &still, spp, RenderMode::Primary, 1),
+        || cpu_time(&scene, &still, cpu_spp, RenderMode::Primary),
     );
     println!(
         "\n## Primary rays, dragon_res2 ({} triangles), 640×480 ({:.0}% of pixels on the dragon)\n",
@@ -296,7 +298,7 @@ fn main() {
             Lookup::Nearest,
             1,
         );
-        let g = bench.gpu_time(&scene, &away, spp, MODE_PRIMARY, runs);
+        let g = bench.gpu_time(&scene, &away, spp, RenderMode::Primary, runs);
         println!(
             "| GPU, every ray misses | {} | {:.3} | {:.2} |",
             W * H * spp,
@@ -368,22 +370,25 @@ fn main() {
         let rounds = if quick { 1 } else { 3 };
         let (g, c) = interleaved(
             rounds,
-            || bench.gpu_time(&box_scene, &still, spp, MODE_SHADE, 1),
-            || cpu_time(&box_scene, &still, cpu_spp, MODE_SHADE),
+            || bench.gpu_time(&box_scene, &still, spp, RenderMode::Shade, 1),
+            || cpu_time(&box_scene, &still, cpu_spp, RenderMode::Shade),
         );
         let out = std::env::temp_dir().join("shutter-throughput-box.png");
         let img = renderer
             .render(
                 &gpu.device,
                 &gpu.queue,
-                &box_scene,
-                &still,
-                &RenderSettings {
-                    width: W,
-                    height: H,
-                    spp,
-                    seed: 1,
-                },
+                &RenderJob::new(
+                    &box_scene,
+                    &still,
+                    &ImageSettings {
+                        width: W,
+                        height: H,
+                        spp,
+                        seed: 1,
+                    },
+                )
+                .expect("job"),
                 &mut |_, _| {},
             )
             .unwrap();
@@ -430,13 +435,13 @@ fn main() {
             "box scene, direct lighting, 640×480×8 spp",
             &box_scene,
             8,
-            MODE_SHADE,
+            RenderMode::Shade,
         ),
         (
             "dragon, primary rays only, 640×480×8 spp",
             &scene,
             8,
-            MODE_PRIMARY,
+            RenderMode::Primary,
         ),
     ] {
         let mut best = [Duration::MAX; 4];

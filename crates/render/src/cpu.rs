@@ -1,19 +1,21 @@
-//! The CPU reference: the same camera, samples and shading as the shader, on obvhs's CPU
-//! traversal, threaded with `std::thread::scope`. The twin of `shaders/shade.wgsl` and
-//! `shaders/traverse.wgsl`'s triangle test.
+//! The CPU reference: the same camera ([`CameraTwin`]), samples and shading as the
+//! shader, on obvhs's CPU traversal, rows in parallel on rayon. The twin of
+//! `shaders/shade.wgsl` and `shaders/traverse.wgsl`'s triangle test.
 
-use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
 use glam::{Vec3, Vec3A};
 use obvhs::ray::{Ray, RayHit};
+use rayon::prelude::*;
 
-use crate::camera::{CameraGpu, FrameCamera};
-use crate::layout::{
-    AreaLight, TraceHit, TraceRay, Triangle, LIGHT_HIT_BIT, MISS, MODE_PRIMARY, MODE_SHADE,
-};
+use crate::error::RenderError;
+use crate::image::Image;
+use crate::job::RenderJob;
+use crate::layout::{AreaLight, RenderMode, TraceHit, TraceRay, Triangle, LIGHT_HIT_BIT, MISS};
 use crate::sampling::{sample_1d, sample_2d, DIM_LIGHT, DIM_PIXEL, DIM_TIME};
-use crate::{check_settings, Image, RenderError, RenderSettings, Scene};
+use crate::scene::Scene;
+use crate::twin::CameraTwin;
 
 /// intersect_triangle of traverse.wgsl (Möller–Trumbore): t if 0 < t < tmax, else ∞.
 #[inline]
@@ -54,13 +56,20 @@ fn clean_direction(d: Vec3) -> Vec3 {
     )
 }
 
-/// Closest hit: (t, slot) or (tmax, MISS).
-pub(crate) fn closest_hit(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f32) -> (f32, u32) {
+/// The obvhs ray of a query, as make_traversal_ray builds it; `None` for an empty scene.
+fn traversal_ray(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f32) -> Option<Ray> {
     if scene.bvh.nodes.is_empty() {
-        return (tmax, MISS);
+        return None;
     }
     let d = clean_direction(direction);
-    let ray = Ray::new(Vec3A::from(origin), Vec3A::from(d), 0.0, tmax);
+    Some(Ray::new(Vec3A::from(origin), Vec3A::from(d), 0.0, tmax))
+}
+
+/// Closest hit: (t, slot) or (tmax, MISS).
+pub(crate) fn closest_hit(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f32) -> (f32, u32) {
+    let Some(ray) = traversal_ray(scene, origin, direction, tmax) else {
+        return (tmax, MISS);
+    };
     let mut hit = RayHit::none();
     hit.t = tmax;
     let tris = &scene.triangles;
@@ -81,11 +90,9 @@ pub(crate) fn closest_hit(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f3
 
 /// Any hit before tmax.
 pub(crate) fn any_hit(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f32) -> (f32, u32) {
-    if scene.bvh.nodes.is_empty() {
+    let Some(ray) = traversal_ray(scene, origin, direction, tmax) else {
         return (tmax, MISS);
-    }
-    let d = clean_direction(direction);
-    let ray = Ray::new(Vec3A::from(origin), Vec3A::from(d), 0.0, tmax);
+    };
     let tris = &scene.triangles;
     let mut result = (tmax, MISS);
     scene.bvh.ray_traverse_miss(ray, |r, id| {
@@ -132,7 +139,7 @@ fn shadow_offset(p: Vec3) -> f32 {
 /// radiance of shade.wgsl: (rgb, t, primitive slot).
 pub(crate) fn radiance(
     scene: &Scene,
-    mode: u32,
+    mode: RenderMode,
     seed: u32,
     origin: Vec3,
     direction: Vec3,
@@ -165,7 +172,7 @@ pub(crate) fn radiance(
     if n.dot(d) > 0.0 {
         n = -n;
     }
-    if mode == MODE_PRIMARY {
+    if mode == RenderMode::Primary {
         return ((albedo * -n.dot(d)).to_array(), t, primitive);
     }
     let p = origin + d * t;
@@ -198,21 +205,12 @@ pub(crate) fn radiance(
 }
 
 /// One pixel sample, as the `render` kernel computes it.
-pub(crate) fn pixel_sample(
-    scene: &Scene,
-    cam: &CameraGpu,
-    settings: &RenderSettings,
-    mode: u32,
-    x: u32,
-    y: u32,
-    s: u32,
-) -> ([f32; 3], f32, u32) {
+fn pixel_sample(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32, s: u32) -> ([f32; 3], f32, u32) {
+    let settings = job.settings();
     let pixel = y.wrapping_mul(settings.width).wrapping_add(x);
     let jitter = sample_2d(pixel, s, DIM_PIXEL, settings.seed);
     let u = sample_1d(pixel, s, DIM_TIME, settings.seed);
-    let w = cam.warp(u);
-    let time = cam.params.open * (1.0 - w) + cam.params.close * w;
-    let c = cam.camera_at(w, time);
+    let c = cam.sample(u);
     let ray = cam.generate_ray(
         [x as f32 + jitter[0], y as f32 + jitter[1]],
         c,
@@ -220,8 +218,8 @@ pub(crate) fn pixel_sample(
         settings.height,
     );
     radiance(
-        scene,
-        mode,
+        job.scene(),
+        job.mode(),
         settings.seed,
         ray.origin,
         ray.direction,
@@ -230,117 +228,62 @@ pub(crate) fn pixel_sample(
     )
 }
 
-/// Render on the CPU: the oracle of the GPU path, and its fallback without an adapter.
-///
-/// `progress(done, total)` counts pixel samples.
-///
-/// # Errors
-/// `RenderError::Settings` for a zero-sized image or zero spp.
-pub fn render_cpu(
-    scene: &Scene,
-    camera: &FrameCamera,
-    settings: &RenderSettings,
-    progress: &mut dyn FnMut(u64, u64),
-) -> Result<Image, RenderError> {
-    render_cpu_mode(scene, camera, settings, MODE_SHADE, progress)
-}
-
-/// [`render_cpu`] with a kernel mode (`layout::MODE_PRIMARY` traces primary rays only).
-///
-/// # Errors
-/// As [`render_cpu`].
-pub fn render_cpu_mode(
-    scene: &Scene,
-    camera: &FrameCamera,
-    settings: &RenderSettings,
-    mode: u32,
-    progress: &mut dyn FnMut(u64, u64),
-) -> Result<Image, RenderError> {
-    check_settings(settings)?;
-    let (w, h) = (settings.width as usize, settings.height as usize);
-    let cam = camera.gpu_data(scene.origin());
-    let total = w as u64 * h as u64 * u64::from(settings.spp);
-    let mut rgb = vec![[0.0f32; 3]; w * h];
-    let mut depth = vec![f32::INFINITY; w * h];
-    let mut primitive = vec![MISS; w * h];
-    let next_row = AtomicUsize::new(0);
-    let done = AtomicU64::new(0);
-    let threads = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(h.max(1));
-    let rows: Vec<std::sync::Mutex<Option<RowOut>>> =
-        (0..h).map(|_| std::sync::Mutex::new(None)).collect();
-    std::thread::scope(|scope| {
-        for _ in 0..threads {
-            scope.spawn(|| loop {
-                let y = next_row.fetch_add(1, Ordering::Relaxed);
-                if y >= h {
-                    break;
-                }
-                let mut out = RowOut {
-                    rgb: vec![[0.0; 3]; w],
-                    depth: vec![f32::INFINITY; w],
-                    primitive: vec![MISS; w],
-                };
-                for x in 0..w {
-                    let mut sum = [0.0f32; 3];
-                    for s in 0..settings.spp {
-                        let (c, t, p) =
-                            pixel_sample(scene, &cam, settings, mode, x as u32, y as u32, s);
-                        if s == 0 {
-                            sum = c;
-                            out.depth[x] = t;
-                            out.primitive[x] = p;
-                        } else {
-                            sum = [sum[0] + c[0], sum[1] + c[1], sum[2] + c[2]];
-                        }
-                    }
-                    out.rgb[x] = sum;
-                }
-                *rows[y].lock().expect("row lock") = Some(out);
-                done.fetch_add(w as u64 * u64::from(settings.spp), Ordering::Relaxed);
-            });
-        }
-        // The caller's callback runs on this thread only.
-        loop {
-            let d = done.load(Ordering::Relaxed);
-            progress(d, total);
-            if d >= total {
-                break;
-            }
-            std::thread::sleep(Duration::from_millis(20));
-        }
-    });
-    let inv = 1.0 / settings.spp as f32;
-    for (y, row) in rows.into_iter().enumerate() {
-        let out = row
-            .into_inner()
-            .expect("row lock")
-            .expect("every row rendered");
-        for x in 0..w {
-            let i = y * w + x;
-            rgb[i] = [
-                out.rgb[x][0] * inv,
-                out.rgb[x][1] * inv,
-                out.rgb[x][2] * inv,
-            ];
-            depth[i] = out.depth[x];
-            primitive[i] = scene.original_index(out.primitive[x]);
+/// One pixel: (sum of the samples' rgb, sample 0's distance, sample 0's BVH slot). The
+/// samples are summed in index order, as the GPU accumulates them.
+fn pixel(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32) -> ([f32; 3], f32, u32) {
+    let mut sum = [0.0f32; 3];
+    let (mut depth, mut primitive) = (f32::INFINITY, MISS);
+    for s in 0..job.settings().spp {
+        let (c, t, p) = pixel_sample(job, cam, x, y, s);
+        if s == 0 {
+            sum = c;
+            depth = t;
+            primitive = p;
+        } else {
+            sum = [sum[0] + c[0], sum[1] + c[1], sum[2] + c[2]];
         }
     }
-    Ok(Image {
-        width: settings.width,
-        height: settings.height,
-        rgb,
-        depth,
-        primitive,
-    })
+    (sum, depth, primitive)
 }
 
-struct RowOut {
-    rgb: Vec<[f32; 3]>,
-    depth: Vec<f32>,
-    primitive: Vec<u32>,
+/// Render on the CPU: the oracle of the GPU path, and its fallback without an adapter.
+/// Rows are traced in parallel on rayon's pool; a panicking row fails the render (it is
+/// re-raised here) instead of leaving the progress loop waiting.
+///
+/// `progress(done, total)` counts pixel samples and runs on the caller's thread.
+pub fn render_cpu(job: &RenderJob, progress: &mut dyn FnMut(u64, u64)) -> Image {
+    let settings = *job.settings();
+    let (w, h) = (settings.width as usize, settings.height as usize);
+    let cam = CameraTwin::new(job.camera(), job.scene().origin());
+    let total = job.total_samples();
+    let done = AtomicU64::new(0);
+    let mut pixels = vec![([0.0f32; 3], f32::INFINITY, MISS); w * h];
+    std::thread::scope(|scope| {
+        let worker = scope.spawn(|| {
+            pixels.par_chunks_mut(w).enumerate().for_each(|(y, row)| {
+                for (x, out) in row.iter_mut().enumerate() {
+                    *out = pixel(job, &cam, x as u32, y as u32);
+                }
+                done.fetch_add(w as u64 * u64::from(settings.spp), Ordering::Relaxed);
+            });
+        });
+        while !worker.is_finished() {
+            progress(done.load(Ordering::Relaxed), total);
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        if let Err(panic) = worker.join() {
+            std::panic::resume_unwind(panic);
+        }
+        progress(done.load(Ordering::Relaxed), total);
+    });
+    let inv = 1.0 / settings.spp as f32;
+    let mut image = Image::empty(settings.width, settings.height);
+    for (i, (sum, depth, primitive)) in pixels.into_iter().enumerate() {
+        image.rgb[i] = [sum[0] * inv, sum[1] * inv, sum[2] * inv];
+        image.depth[i] = depth;
+        image.primitive[i] = job.scene().original_index(primitive);
+    }
+    image
 }
 
 /// The ray-list query on the CPU: closest (or any) hit of each render-space ray.
@@ -367,38 +310,25 @@ pub fn trace_rays_cpu(scene: &Scene, rays: &[TraceRay]) -> Vec<TraceHit> {
 /// triangle index), for spot checks of large GPU renders.
 ///
 /// # Errors
-/// As [`render_cpu`], and `RenderError::Settings` for a pixel outside the image.
+/// `RenderError::Settings` for a pixel outside the image.
 pub fn render_cpu_pixel(
-    scene: &Scene,
-    camera: &FrameCamera,
-    settings: &RenderSettings,
+    job: &RenderJob,
     x: u32,
     y: u32,
 ) -> Result<([f32; 3], f32, u32), RenderError> {
-    check_settings(settings)?;
+    let settings = job.settings();
     if x >= settings.width || y >= settings.height {
         return Err(RenderError::Settings(format!(
             "pixel ({x}, {y}) is outside {}×{}",
             settings.width, settings.height
         )));
     }
-    let cam = camera.gpu_data(scene.origin());
-    let mut sum = [0.0f32; 3];
-    let (mut depth, mut primitive) = (f32::INFINITY, MISS);
-    for s in 0..settings.spp {
-        let (c, t, p) = pixel_sample(scene, &cam, settings, MODE_SHADE, x, y, s);
-        if s == 0 {
-            sum = c;
-            depth = t;
-            primitive = p;
-        } else {
-            sum = [sum[0] + c[0], sum[1] + c[1], sum[2] + c[2]];
-        }
-    }
+    let cam = CameraTwin::new(job.camera(), job.scene().origin());
+    let (sum, depth, primitive) = pixel(job, &cam, x, y);
     let inv = 1.0 / settings.spp as f32;
     Ok((
         [sum[0] * inv, sum[1] * inv, sum[2] * inv],
         depth,
-        scene.original_index(primitive),
+        job.scene().original_index(primitive),
     ))
 }

@@ -3,37 +3,87 @@
 
 use bytemuck::{Pod, Zeroable};
 
+/// `STACK_SIZE`: entries of one invocation's traversal stack; the host refuses a BVH
+/// deeper than this ([`crate::Scene`] checks it), so the shader never drops a node.
+pub const STACK_SIZE: u32 = 32;
+/// `MAX_WORKGROUP_INVOCATIONS`: the workgroup stack array holds this many traversal
+/// stacks, so no kernel's workgroup may be larger.
+pub const MAX_WORKGROUP_INVOCATIONS: u32 = 64;
+/// `INFINITY` of the shaders: f32::MAX, written where there is no hit (WGSL has no ∞
+/// literal); the host maps it back to `f32::INFINITY`.
+pub const NO_HIT_DISTANCE: f32 = f32::MAX;
+
 /// `MISS`: a primitive id that means no hit.
 pub const MISS: u32 = u32::MAX;
 /// `LIGHT_HIT_BIT`: set in a primitive id when a camera ray saw area light `id & !LIGHT_HIT_BIT`.
 pub const LIGHT_HIT_BIT: u32 = 0x8000_0000;
 
-/// `FrameParams.mode`: full direct lighting.
-pub const MODE_SHADE: u32 = 0;
-/// `FrameParams.mode`: primary rays only (albedo × cos), for throughput measurements.
-pub const MODE_PRIMARY: u32 = 1;
+/// `FrameParams.mode` and the `RENDER_MODE` override: what the render kernel computes.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum RenderMode {
+    /// `MODE_SHADE`: direct lighting from the sun and the area lights.
+    #[default]
+    Shade = 0,
+    /// `MODE_PRIMARY`: primary rays only (albedo × cos), for throughput measurements.
+    Primary = 1,
+}
 
-/// `CameraParams.lookup` values.
-pub const LOOKUP_NEAREST: u32 = 0;
-/// Linear blend of two table entries.
-pub const LOOKUP_LINEAR: u32 = 1;
-/// Exact matrix-lerp in the shader.
-pub const EXACT_MATRIX_LERP: u32 = 2;
-/// Exact lookat-lerp in the shader.
-pub const EXACT_LOOKAT_LERP: u32 = 3;
-/// Exact trs-slerp in the shader.
-pub const EXACT_TRS_SLERP: u32 = 4;
+/// `CameraParams.lookup` and the `CAMERA_LOOKUP` override: how a ray gets its camera.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum CameraLookup {
+    /// `LOOKUP_NEAREST`: the table entry nearest in time.
+    #[default]
+    Nearest = 0,
+    /// `LOOKUP_LINEAR`: element-wise blend of two neighbouring table entries.
+    Linear = 1,
+    /// `EXACT_MATRIX_LERP`: matrix-lerp of the keys, in the shader.
+    ExactMatrixLerp = 2,
+    /// `EXACT_LOOKAT_LERP`: lookat-lerp of the keys, in the shader.
+    ExactLookAtLerp = 3,
+    /// `EXACT_TRS_SLERP`: trs-slerp of the keys, in the shader.
+    ExactTrsSlerp = 4,
+}
 
-/// `CameraParams.warp` values.
-pub const WARP_LINEAR: u32 = 0;
-/// u².
-pub const WARP_EASE_IN: u32 = 1;
-/// 1 − (1 − u)².
-pub const WARP_EASE_OUT: u32 = 2;
-/// 3u² − 2u³.
-pub const WARP_SMOOTHSTEP: u32 = 3;
-/// u^k.
-pub const WARP_BIAS: u32 = 4;
+/// `CameraParams.warp`: the time warp of the shutter fraction u.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum WarpCode {
+    /// `WARP_LINEAR`: u.
+    #[default]
+    Linear = 0,
+    /// `WARP_EASE_IN`: u².
+    EaseIn = 1,
+    /// `WARP_EASE_OUT`: 1 − (1 − u)².
+    EaseOut = 2,
+    /// `WARP_SMOOTHSTEP`: 3u² − 2u³.
+    Smoothstep = 3,
+    /// `WARP_BIAS`: u^k, k = `CameraParams.warp_exponent`.
+    Bias = 4,
+}
+
+/// The `SCENE_LIGHTS` override: which light code paths the render kernel keeps.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct LightSet {
+    /// Bit 0: the scene has area lights.
+    pub area: bool,
+    /// Bit 1: the scene has a sun.
+    pub sun: bool,
+}
+
+impl LightSet {
+    /// Every light code path (the ray-list kernel, which does not shade).
+    pub const ALL: LightSet = LightSet {
+        area: true,
+        sun: true,
+    };
+
+    /// The override's value: bit 0 area lights, bit 1 the sun.
+    pub fn bits(self) -> u32 {
+        u32::from(self.area) | (u32::from(self.sun) << 1)
+    }
+}
 
 /// One render-space triangle: v0 and the edges e1 = v1 − v0, e2 = v2 − v0.
 #[repr(C)]
@@ -94,7 +144,7 @@ pub struct FrameParams {
     pub height: u32,
     /// Sampler seed.
     pub seed: u32,
-    /// MODE_SHADE or MODE_PRIMARY.
+    /// [`RenderMode`] as u32.
     pub mode: u32,
     /// BVH node count (informational).
     pub node_count: u32,
@@ -117,13 +167,13 @@ const _: () = assert!(size_of::<FrameParams>() == 80);
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct CameraParams {
-    /// LOOKUP_* or EXACT_*.
+    /// [`CameraLookup`] as u32.
     pub lookup: u32,
     /// Table entries.
     pub entry_count: u32,
     /// Exact keys.
     pub key_count: u32,
-    /// WARP_*.
+    /// [`WarpCode`] as u32.
     pub warp: u32,
     /// Exponent of WARP_BIAS.
     pub warp_exponent: f32,

@@ -1,30 +1,14 @@
 //! Image output: PNG (8-bit sRGB) and OpenEXR (linear f32 RGB plus depth Z), picked by
-//! the path's extension, written to a temporary name in the same folder and renamed.
+//! the path's extension, written to a unique temporary file in the same folder
+//! (`tempfile`) and renamed over the target only when complete.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use crate::{Image, RenderError};
-
-/// The sRGB transfer function of a linear value in [0, 1], to 8 bits.
-fn srgb8(linear: f32) -> u8 {
-    let x = if linear.is_nan() {
-        0.0
-    } else {
-        linear.clamp(0.0, 1.0)
-    };
-    let s = if x <= 0.003_130_8 {
-        12.92 * x
-    } else {
-        1.055 * x.powf(1.0 / 2.4) - 0.055
-    };
-    (s * 255.0 + 0.5).floor().clamp(0.0, 255.0) as u8
-}
+use crate::error::RenderError;
+use crate::image::{srgb8, Image};
 
 /// Write `image` to `path`: `.png` as 8-bit sRGB, `.exr` as linear f32 R, G, B and the
-/// depth channel Z.
-///
-/// The file is written to a temporary name in the same folder and renamed over `path`
-/// only when complete, so a failure leaves no partial file and `path` untouched.
+/// depth channel Z, through [`write_atomic`].
 ///
 /// # Errors
 /// `RenderError::Output` naming the path for an unknown extension, a missing output
@@ -55,9 +39,30 @@ pub fn write_image(image: &Image, path: &Path) -> Result<(), RenderError> {
             image.width, image.height
         )));
     }
+    write_atomic(path, |tmp| match format {
+        Format::Png => write_png(image, tmp),
+        Format::Exr => write_exr(image, tmp),
+    })
+}
+
+/// Write a file as a whole or not at all: `write` fills a uniquely named temporary file
+/// in `path`'s folder, which is then renamed over `path`. On any failure the temporary
+/// file is removed and `path` is untouched; two writers in one process cannot collide.
+///
+/// # Errors
+/// `RenderError::Output` naming `path` for a missing folder, the writer's own message,
+/// or a failed rename.
+pub fn write_atomic(
+    path: &Path,
+    write: impl FnOnce(&Path) -> Result<(), String>,
+) -> Result<(), RenderError> {
+    let fail = |message: String| RenderError::Output {
+        path: path.to_path_buf(),
+        message,
+    };
     let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
     };
     if !dir.is_dir() {
         return Err(fail(format!(
@@ -69,19 +74,20 @@ pub fn write_image(image: &Image, path: &Path) -> Result<(), RenderError> {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
-    let result = match format {
-        Format::Png => write_png(image, &tmp),
-        Format::Exr => write_exr(image, &tmp),
-    };
-    if let Err(message) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(fail(message));
-    }
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        fail(format!("cannot rename the finished file into place: {e}"))
-    })
+    let prefix = format!(".{name}.");
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(&prefix).suffix(".tmp");
+    // tempfile creates 0600 files; an image is as readable as any file the user writes.
+    #[cfg(unix)]
+    builder
+        .permissions(<std::fs::Permissions as std::os::unix::fs::PermissionsExt>::from_mode(0o644));
+    let tmp = builder
+        .tempfile_in(dir)
+        .map_err(|e| fail(format!("cannot create a temporary file: {e}")))?;
+    write(tmp.path()).map_err(fail)?;
+    tmp.persist(path)
+        .map_err(|e| fail(format!("cannot rename the finished file into place: {e}")))?;
+    Ok(())
 }
 
 enum Format {
@@ -139,7 +145,7 @@ mod tests {
         }
     }
 
-    fn dir() -> PathBuf {
+    fn dir() -> std::path::PathBuf {
         let d = std::env::temp_dir().join(format!("shutter-render-output-{}", std::process::id()));
         std::fs::create_dir_all(&d).unwrap();
         d
@@ -167,9 +173,15 @@ mod tests {
         let leftovers: Vec<_> = std::fs::read_dir(&d)
             .unwrap()
             .filter_map(|e| e.ok())
-            .filter(|e| e.file_name().to_string_lossy().contains(".tmp-"))
+            .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
             .collect();
         assert!(leftovers.is_empty());
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = std::fs::metadata(&png).unwrap().permissions().mode();
+            assert_eq!(mode & 0o777, 0o644, "{mode:o}");
+        }
     }
 
     #[test]

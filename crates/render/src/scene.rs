@@ -8,11 +8,10 @@ use glam::{DVec3, Vec3A};
 use obvhs::cwbvh::builder::build_cwbvh_from_tris;
 use obvhs::cwbvh::CwBvh;
 use obvhs::BvhBuildParams;
-use shutter_core::scene::{AreaLight as AreaLightDesc, SceneDesc, Sun};
+use shutter_core::scene::{self, SceneDesc, Sun};
 
-use crate::camera::FrameCamera;
-use crate::layout::{self, AreaLight, Material as GpuMaterial, Triangle};
-use crate::RenderError;
+use crate::error::RenderError;
+use crate::layout::{self, Triangle, STACK_SIZE};
 
 /// A mesh material: diffuse albedo and emission, linear RGB.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -29,7 +28,7 @@ pub struct Lighting {
     /// Optional sun.
     pub sun: Option<Sun>,
     /// One-sided rectangular lights.
-    pub area_lights: Vec<AreaLightDesc>,
+    pub area_lights: Vec<scene::AreaLight>,
     /// Radiance of rays that miss.
     pub sky: DVec3,
 }
@@ -54,8 +53,8 @@ pub struct Scene {
     pub(crate) triangles: Vec<Triangle>,
     /// Original index of the triangle in each slot.
     pub(crate) original: Vec<u32>,
-    pub(crate) materials: Vec<GpuMaterial>,
-    pub(crate) lights: Vec<AreaLight>,
+    pub(crate) materials: Vec<layout::Material>,
+    pub(crate) lights: Vec<layout::AreaLight>,
     pub(crate) sun: Option<(glam::Vec3, glam::Vec3)>,
     pub(crate) sky: glam::Vec3,
     build_time: Duration,
@@ -70,14 +69,7 @@ impl Scene {
     /// `RenderError::Mesh` naming the file (and the line, for a non-finite vertex) when a
     /// file cannot be read or parsed, has no faces, or has NaN/inf vertices.
     pub fn load(desc: &SceneDesc) -> Result<Scene, RenderError> {
-        let mid = 0.5 * (desc.camera.shutter.open + desc.camera.shutter.close);
-        let origin = desc
-            .camera
-            .path
-            .sample(mid)
-            .world_from_camera
-            .w_axis
-            .truncate();
+        let origin = desc.camera.render_origin();
         let mut triangles = Vec::new();
         let mut triangle_material = Vec::new();
         let mut materials = Vec::new();
@@ -120,10 +112,14 @@ impl Scene {
     }
 
     /// Build a scene from world-space triangles, each with an index into `materials`,
-    /// traced relative to `origin` (normally [`FrameCamera::origin`]).
+    /// traced relative to `origin` (normally [`CameraDesc::render_origin`], which is also
+    /// [`crate::FrameCamera::origin`]).
+    ///
+    /// [`CameraDesc::render_origin`]: shutter_core::scene::CameraDesc::render_origin
     ///
     /// # Errors
-    /// `RenderError::Scene` for a non-finite vertex or a material index out of range.
+    /// `RenderError::Scene` for a non-finite vertex or a material index out of range;
+    /// `RenderError::BvhTooDeep` for a tree deeper than the shader's traversal stack.
     pub fn from_triangles(
         triangles: &[[DVec3; 3]],
         triangle_material: &[u32],
@@ -197,6 +193,7 @@ impl Scene {
             build_cwbvh_from_tris(&render, params, &mut core)
         };
         let build_time = start.elapsed();
+        check_bvh_depth(&bvh)?;
         // Reorder once so leaves index the triangle buffer directly.
         let original = bvh.primitive_indices.clone();
         let gpu_triangles = original
@@ -215,7 +212,7 @@ impl Scene {
             .collect();
         let gpu_materials = materials
             .iter()
-            .map(|m| GpuMaterial {
+            .map(|m| layout::Material {
                 albedo: m.albedo.as_vec3().extend(0.0).to_array(),
                 emission: m.emission.as_vec3().extend(0.0).to_array(),
             })
@@ -225,7 +222,7 @@ impl Scene {
             .iter()
             .map(|l| {
                 let n = l.edge_u.cross(l.edge_v);
-                AreaLight {
+                layout::AreaLight {
                     corner: (l.corner - origin).as_vec3().to_array(),
                     area: n.length() as f32,
                     edge_u: l.edge_u.as_vec3().extend(0.0).to_array(),
@@ -288,11 +285,40 @@ impl Scene {
     pub fn to_render_space(&self, p: DVec3) -> glam::Vec3 {
         (p - self.origin).as_vec3()
     }
+}
 
-    /// True when `camera` shares this scene's origin (no precision lost between the two).
-    pub fn matches_camera(&self, camera: &FrameCamera) -> bool {
-        self.origin == camera.origin()
+/// Levels below the root of a CWBVH (0 for a single node or an empty tree): the most
+/// node groups the shader's traversal stack holds at once. Iterative, so a degenerate
+/// tree cannot overflow the host's stack either.
+pub fn bvh_depth(bvh: &CwBvh) -> u32 {
+    if bvh.nodes.is_empty() {
+        return 0;
     }
+    let mut deepest = 0;
+    let mut todo = vec![(0u32, 0u32)];
+    while let Some((index, depth)) = todo.pop() {
+        deepest = deepest.max(depth);
+        let node = &bvh.nodes[index as usize];
+        for child in 0..8 {
+            if !node.is_child_empty(child) && !node.is_leaf(child) {
+                todo.push((node.child_node_index(child), depth + 1));
+            }
+        }
+    }
+    deepest
+}
+
+/// Refuse a tree the shader's traversal stack cannot hold (obvhs's own traversal has the
+/// same limit and asserts it in `CwBvh::validate`).
+fn check_bvh_depth(bvh: &CwBvh) -> Result<(), RenderError> {
+    let depth = bvh_depth(bvh);
+    if depth >= STACK_SIZE {
+        return Err(RenderError::BvhTooDeep {
+            depth,
+            max: STACK_SIZE - 1,
+        });
+    }
+    Ok(())
 }
 
 /// Triangles of an OBJ file in object space (tobj, triangulated).
@@ -401,6 +427,74 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("/nonexistent/x.obj"), "{e}");
+    }
+
+    /// The depth walk against a closed form: a row of n boxes along x, one triangle
+    /// each, builds a tree of ⌈log₈(n/3)⌉-ish levels; here only its bounds are known, so
+    /// check it against a brute-force recursive walk and the shader's limit.
+    #[test]
+    fn bvh_depth_matches_a_recursive_walk_and_fits_the_stack() {
+        fn walk(bvh: &CwBvh, i: u32) -> u32 {
+            let n = &bvh.nodes[i as usize];
+            (0..8)
+                .filter(|&c| !n.is_child_empty(c) && !n.is_leaf(c))
+                .map(|c| 1 + walk(bvh, n.child_node_index(c)))
+                .max()
+                .unwrap_or(0)
+        }
+        let m = [Material {
+            albedo: DVec3::ONE,
+            emission: DVec3::ZERO,
+        }];
+        for n in [1usize, 2, 9, 100, 5000] {
+            let tris: Vec<[DVec3; 3]> = (0..n)
+                .map(|i| {
+                    let x = i as f64 * 1.5;
+                    [
+                        DVec3::new(x, 0.0, 0.0),
+                        DVec3::new(x + 1.0, 0.0, 0.0),
+                        DVec3::new(x, 1.0, 0.0),
+                    ]
+                })
+                .collect();
+            let s =
+                Scene::from_triangles(&tris, &vec![0; n], &m, &Lighting::default(), DVec3::ZERO)
+                    .unwrap();
+            let depth = bvh_depth(&s.bvh);
+            assert_eq!(depth, walk(&s.bvh, 0), "n = {n}");
+            // An 8-wide tree over n leaves of ≤ 3 triangles has at least log₈(n/3) levels.
+            let at_least = ((n as f64 / 3.0).ln() / 8f64.ln()).ceil().max(0.0) as u32;
+            assert!(depth + 1 >= at_least, "n = {n}: depth {depth}");
+            assert!(depth < STACK_SIZE);
+        }
+        assert_eq!(bvh_depth(&CwBvh::default()), 0);
+    }
+
+    /// A chain of nodes, each with one inner child in slot 0 (child_meta 24 + slot).
+    fn chain(levels: u32) -> CwBvh {
+        let mut bvh = CwBvh::default();
+        for i in 0..=levels {
+            let mut node = obvhs::cwbvh::node::CwBvhNode::default();
+            if i < levels {
+                node.imask = 1;
+                node.child_meta[0] = 24;
+                node.child_base_idx = i + 1;
+            }
+            bvh.nodes.push(node);
+        }
+        bvh
+    }
+
+    #[test]
+    fn a_tree_deeper_than_the_stack_is_refused() {
+        assert_eq!(bvh_depth(&chain(5)), 5);
+        assert!(check_bvh_depth(&chain(STACK_SIZE - 1)).is_ok());
+        match check_bvh_depth(&chain(STACK_SIZE)) {
+            Err(RenderError::BvhTooDeep { depth, max }) => {
+                assert_eq!((depth, max), (STACK_SIZE, STACK_SIZE - 1));
+            }
+            other => panic!("expected BvhTooDeep, got {other:?}"),
+        }
     }
 
     #[test]

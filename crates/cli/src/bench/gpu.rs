@@ -15,11 +15,10 @@ use anyhow::{anyhow, bail, Context, Result};
 use glam::DVec3;
 use shutter_core::scene::{load_scene, CameraDesc, SceneDesc, TableSize};
 use shutter_core::{CameraPath, Key, LookAt, Lookup, Pose, Scheme, Shutter, TimeWarp};
-use shutter_render::layout::{MODE_PRIMARY, MODE_SHADE};
 use shutter_render::{
-    FrameCamera, Gpu, GpuRenderer, Image, Lighting, Material, PreparedScene, RenderError,
-    RenderSettings, Scene,
+    FrameCamera, Gpu, GpuRenderer, Image, Lighting, Material, PreparedScene, RenderError, Scene,
 };
+use shutter_render::{ImageSettings, RenderJob, RenderMode};
 
 use super::mesh;
 use super::paths::BenchPath;
@@ -91,19 +90,17 @@ impl GpuBench {
         scene: &Scene,
         prepared: &PreparedScene,
         camera: &FrameCamera,
-        settings: &RenderSettings,
-        mode: u32,
+        settings: &ImageSettings,
+        mode: RenderMode,
     ) -> Result<(Frame, Image)> {
+        let job = RenderJob::new(scene, camera, settings)?.with_mode(mode);
         let cpu = process_cpu_seconds();
         let start = Instant::now();
         let image = self.renderer.render_prepared(
             &self.gpu.device,
             &self.gpu.queue,
-            scene,
             prepared,
-            camera,
-            settings,
-            mode,
+            &job,
             &mut |_, _| {},
         )?;
         let wall_ms = start.elapsed().as_secs_f64() * 1e3;
@@ -392,26 +389,27 @@ pub fn lookup_cost(
             camera(&path.keys, Scheme::TrsSlerp, n, Lookup::Exact, w, h)?,
         ),
     ];
-    let settings = RenderSettings {
+    let settings = ImageSettings {
         width: w,
         height: h,
         spp: cfg.spp,
         seed: 1,
     };
-    let tiny = RenderSettings {
+    let tiny = ImageSettings {
         width: 1,
         height: 1,
         spp: 1,
         seed: 1,
     };
+    let tiny_camera = camera(&still, Scheme::TrsSlerp, n, Lookup::Nearest, 1, 1)?;
     let mut out = Vec::new();
-    let setups: [(&'static str, &Scene, u32); 3] = [
-        ("subject, primary rays", subject, MODE_PRIMARY),
-        ("subject, direct lighting", subject, MODE_SHADE),
+    let setups: [(&'static str, &Scene, RenderMode); 3] = [
+        ("subject, primary rays", subject, RenderMode::Primary),
+        ("subject, direct lighting", subject, RenderMode::Shade),
         (
             "sky only (every ray misses), primary rays",
             &sky,
-            MODE_PRIMARY,
+            RenderMode::Primary,
         ),
     ];
     for (setup, scene, mode) in setups {
@@ -430,7 +428,7 @@ pub fn lookup_cost(
                 times[i].push(g.render(scene, &prepared, &modes[i].1, &settings, mode)?.0);
             }
             // The fixed cost of one call: a 1×1 frame of the static camera.
-            times[modes.len()].push(g.render(scene, &prepared, &modes[0].1, &tiny, mode)?.0);
+            times[modes.len()].push(g.render(scene, &prepared, &tiny_camera, &tiny, mode)?.0);
         }
         let base: Vec<f64> = times[0].iter().map(|f| f.wall_ms).collect();
         let names = modes.iter().map(|m| m.0.clone()).chain(std::iter::once(
@@ -539,22 +537,24 @@ pub fn image_error(
                 scene,
                 &prepared,
                 &exact,
-                &RenderSettings {
+                &ImageSettings {
                     width: w,
                     height: h,
                     spp: cfg.reference_spp,
                     seed: 1,
                 },
-                MODE_SHADE,
+                RenderMode::Shade,
             )?
             .1;
-        let settings = RenderSettings {
+        let settings = ImageSettings {
             width: w,
             height: h,
             spp: cfg.spp,
             seed: 1,
         };
-        let same = g.render(scene, &prepared, &exact, &settings, MODE_SHADE)?.1;
+        let same = g
+            .render(scene, &prepared, &exact, &settings, RenderMode::Shade)?
+            .1;
         let reference_mean = mean(&reference);
         out.push(ImageError {
             path: p.name,
@@ -568,7 +568,9 @@ pub fn image_error(
         for &n in &cfg.table_sizes {
             for lookup in [Lookup::Nearest, Lookup::Linear] {
                 let cam = camera(&p.keys, scheme, TableSize::Fixed(n), lookup, w, h)?;
-                let img = g.render(scene, &prepared, &cam, &settings, MODE_SHADE)?.1;
+                let img = g
+                    .render(scene, &prepared, &cam, &settings, RenderMode::Shade)?
+                    .1;
                 out.push(ImageError {
                     path: p.name,
                     scheme,
@@ -609,7 +611,7 @@ pub fn exact_check(
     spp: u32,
 ) -> Result<Vec<ExactCheck>> {
     let prepared = g.prepare(scene).map_err(|e| anyhow!(e))?;
-    let settings = RenderSettings {
+    let settings = ImageSettings {
         width: size.0,
         height: size.1,
         spp,
@@ -637,8 +639,12 @@ pub fn exact_check(
                 size.0,
                 size.1,
             )?;
-            let a = g.render(scene, &prepared, &exact, &settings, MODE_SHADE)?.1;
-            let b = g.render(scene, &prepared, &table, &settings, MODE_SHADE)?.1;
+            let a = g
+                .render(scene, &prepared, &exact, &settings, RenderMode::Shade)?
+                .1;
+            let b = g
+                .render(scene, &prepared, &table, &settings, RenderMode::Shade)?
+                .1;
             let mismatch = a
                 .primitive
                 .iter()
@@ -695,9 +701,9 @@ pub struct ScaleConfig {
     /// Procedural mesh sizes (triangles).
     pub procedural: Vec<usize>,
     /// Frame and samples of the triangle sweep (primary kernel).
-    pub primary: RenderSettings,
+    pub primary: ImageSettings,
     /// Frame and samples of the triangle sweep (shading kernel).
-    pub shade: RenderSettings,
+    pub shade: ImageSettings,
     /// Repeats of each frame.
     pub repeats: usize,
     /// Builds of each BVH below a million triangles (one above).
@@ -847,7 +853,28 @@ fn one_mesh(
             return Ok(row);
         }
     };
-    // The upload is queued; the first render waits for it.
+    // The upload is queued; the first render (1×1) waits for it.
+    let upload_cam = camera(
+        &keys,
+        Scheme::TrsSlerp,
+        TableSize::Fixed(1),
+        Lookup::Nearest,
+        1,
+        1,
+    )?;
+    g.render(
+        &scene,
+        &prepared,
+        &upload_cam,
+        &ImageSettings {
+            width: 1,
+            height: 1,
+            spp: 1,
+            seed: 1,
+        },
+        RenderMode::Primary,
+    )?;
+    row.upload_ms = Some(start.elapsed().as_secs_f64() * 1e3);
     let cam = camera(
         &keys,
         Scheme::TrsSlerp,
@@ -856,19 +883,6 @@ fn one_mesh(
         cfg.primary.width,
         cfg.primary.height,
     )?;
-    g.render(
-        &scene,
-        &prepared,
-        &cam,
-        &RenderSettings {
-            width: 1,
-            height: 1,
-            spp: 1,
-            seed: 1,
-        },
-        MODE_PRIMARY,
-    )?;
-    row.upload_ms = Some(start.elapsed().as_secs_f64() * 1e3);
     let shade_cam = camera(
         &keys,
         Scheme::TrsSlerp,
@@ -880,11 +894,11 @@ fn one_mesh(
     let (mut p, mut s) = (Vec::new(), Vec::new());
     for _ in 0..cfg.repeats.max(1) {
         p.push(
-            g.render(&scene, &prepared, &cam, &cfg.primary, MODE_PRIMARY)?
+            g.render(&scene, &prepared, &cam, &cfg.primary, RenderMode::Primary)?
                 .0,
         );
         s.push(
-            g.render(&scene, &prepared, &shade_cam, &cfg.shade, MODE_SHADE)?
+            g.render(&scene, &prepared, &shade_cam, &cfg.shade, RenderMode::Shade)?
                 .0,
         );
     }
@@ -998,16 +1012,16 @@ pub fn frame_sweeps(
             w,
             h,
         )?;
-        let settings = RenderSettings {
+        let settings = ImageSettings {
             width: w,
             height: h,
             spp: cfg.sizes_spp,
             seed: 1,
         };
-        g.render(&scene, &prepared, &cam, &settings, MODE_PRIMARY)?;
+        g.render(&scene, &prepared, &cam, &settings, RenderMode::Primary)?;
         let t: Vec<Frame> = (0..cfg.repeats.max(1))
             .map(|_| {
-                g.render(&scene, &prepared, &cam, &settings, MODE_PRIMARY)
+                g.render(&scene, &prepared, &cam, &settings, RenderMode::Primary)
                     .map(|r| r.0)
             })
             .collect::<Result<_>>()?;
@@ -1034,16 +1048,16 @@ pub fn frame_sweeps(
     )?;
     let mut spps = Vec::new();
     for &spp in &cfg.spps {
-        let settings = RenderSettings {
+        let settings = ImageSettings {
             width: w,
             height: h,
             spp,
             seed: 1,
         };
-        g.render(subject, &prepared, &cam, &settings, MODE_SHADE)?;
+        g.render(subject, &prepared, &cam, &settings, RenderMode::Shade)?;
         let t: Vec<Frame> = (0..cfg.repeats.max(1))
             .map(|_| {
-                g.render(subject, &prepared, &cam, &settings, MODE_SHADE)
+                g.render(subject, &prepared, &cam, &settings, RenderMode::Shade)
                     .map(|r| r.0)
             })
             .collect::<Result<_>>()?;

@@ -36,7 +36,7 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use shutter_render::RenderSettings;
+use shutter_render::ImageSettings;
 
 use accuracy::SweepConfig;
 use metric::ImageGrid;
@@ -144,13 +144,13 @@ impl Config {
                 procedural: vec![
                     10_000, 31_600, 100_000, 316_000, 1_000_000, 2_500_000, 4_000_000,
                 ],
-                primary: RenderSettings {
+                primary: ImageSettings {
                     width: 640,
                     height: 480,
                     spp: 2,
                     seed: 1,
                 },
-                shade: RenderSettings {
+                shade: ImageSettings {
                     width: 320,
                     height: 240,
                     spp: 4,
@@ -214,13 +214,13 @@ impl Config {
             scale: gpu::ScaleConfig {
                 meshes: vec!["teapot.obj"],
                 procedural: vec![10_000, 40_000],
-                primary: RenderSettings {
+                primary: ImageSettings {
                     width: 160,
                     height: 120,
                     spp: 1,
                     seed: 1,
                 },
-                shade: RenderSettings {
+                shade: ImageSettings {
                     width: 80,
                     height: 60,
                     spp: 1,

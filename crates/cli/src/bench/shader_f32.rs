@@ -13,7 +13,7 @@
 use glam::{DMat4, DQuat, DVec3, Mat3, Mat4, Vec4};
 use shutter_core::decompose::decompose;
 use shutter_core::{CameraPath, CameraSample, Scheme};
-use shutter_render::shader_math::{key_segment, look_at, quat_to_mat3, slerp, trs};
+use shutter_render::twin::math::{key_segment, look_at, quat_to_mat3, slerp, trs};
 
 /// The schemes the shader evaluates per ray (`lookup = "exact"`).
 pub const SHADER_EXACT: [Scheme; 3] = [Scheme::MatrixLerp, Scheme::LookAtLerp, Scheme::TrsSlerp];

@@ -1,6 +1,5 @@
-//! The f32 camera arithmetic of `shaders/camera.wgsl`, written once on the host: the CPU
-//! reference tracer uses it, and so does the benchmark's emulation of the shader, so
-//! both round exactly as the shader's order of operations does.
+//! The f32 helpers of `shaders/camera.wgsl` (LookAt, slerp, quaternion to matrix, the key
+//! segment), in the shader's order of operations so that they round as it does.
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
 

@@ -1,0 +1,353 @@
+//! One host type per WGSL bind group (`@group(n)` in `shaders/common.wgsl`): each holds
+//! its buffers, makes its layout and binds them, with every binding number written once
+//! (`BINDINGS`, which the naga test checks against the shader's globals by name).
+
+use std::num::NonZeroU64;
+
+use obvhs::cwbvh::node::CwBvhNode;
+use wgpu::util::DeviceExt;
+
+use crate::layout::{
+    self, CameraEntry, CameraParams, ExactKey, FrameParams, PassParams, TraceHit, TraceRay,
+    Triangle,
+};
+use crate::scene::Scene;
+use crate::twin::CameraTwin;
+
+fn size_of_u64<T>() -> u64 {
+    size_of::<T>() as u64
+}
+
+fn storage_entry(binding: u32, read_only: bool, min: u64) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only },
+            has_dynamic_offset: false,
+            min_binding_size: NonZeroU64::new(min),
+        },
+        count: None,
+    }
+}
+
+fn uniform_entry(binding: u32, dynamic: bool, size: u64) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: dynamic,
+            min_binding_size: NonZeroU64::new(size),
+        },
+        count: None,
+    }
+}
+
+fn layout(
+    device: &wgpu::Device,
+    label: &str,
+    entries: &[wgpu::BindGroupLayoutEntry],
+) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some(label),
+        entries,
+    })
+}
+
+fn bind(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::BindGroupLayout,
+    resources: &[(u32, wgpu::BindingResource<'_>)],
+) -> wgpu::BindGroup {
+    let entries: Vec<wgpu::BindGroupEntry> = resources
+        .iter()
+        .map(|(binding, resource)| wgpu::BindGroupEntry {
+            binding: *binding,
+            resource: resource.clone(),
+        })
+        .collect();
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(label),
+        layout,
+        entries: &entries,
+    })
+}
+
+/// A storage buffer with at least one element (bindings cannot be empty).
+fn storage_buffer<T: bytemuck::Pod + Default>(
+    device: &wgpu::Device,
+    label: &str,
+    data: &[T],
+) -> wgpu::Buffer {
+    let dummy = [T::default()];
+    let data = if data.is_empty() { &dummy[..] } else { data };
+    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some(label),
+        contents: bytemuck::cast_slice(data),
+        usage: wgpu::BufferUsages::STORAGE,
+    })
+}
+
+fn uniform_buffer(device: &wgpu::Device, label: &str, bytes: &[u8]) -> wgpu::Buffer {
+    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some(label),
+        contents: bytes,
+        usage: wgpu::BufferUsages::UNIFORM,
+    })
+}
+
+/// A binding of a group: (WGSL name, `@binding(n)`).
+pub(crate) type Binding = (&'static str, u32);
+
+/// `@group(0)`: the scene (BVH nodes, triangles in leaf order, materials, area lights).
+pub(crate) struct SceneGroup {
+    nodes: wgpu::Buffer,
+    triangles: wgpu::Buffer,
+    materials: wgpu::Buffer,
+    lights: wgpu::Buffer,
+}
+
+impl SceneGroup {
+    /// `@group(0)`.
+    pub const GROUP: u32 = 0;
+    /// (WGSL name, binding).
+    pub const BINDINGS: [Binding; 4] = [
+        ("nodes", 0),
+        ("triangles", 1),
+        ("materials", 2),
+        ("lights", 3),
+    ];
+
+    pub fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+        let b = Self::BINDINGS;
+        layout(
+            device,
+            "scene",
+            &[
+                storage_entry(b[0].1, true, size_of_u64::<CwBvhNode>()),
+                storage_entry(b[1].1, true, size_of_u64::<Triangle>()),
+                storage_entry(b[2].1, true, size_of_u64::<layout::Material>()),
+                storage_entry(b[3].1, true, size_of_u64::<layout::AreaLight>()),
+            ],
+        )
+    }
+
+    /// Upload a scene's buffers.
+    pub fn upload(device: &wgpu::Device, scene: &Scene) -> SceneGroup {
+        SceneGroup {
+            nodes: storage_buffer(device, "cwbvh nodes", &scene.bvh.nodes),
+            triangles: storage_buffer(device, "triangles", &scene.triangles),
+            materials: storage_buffer(device, "materials", &scene.materials),
+            lights: storage_buffer(device, "lights", &scene.lights),
+        }
+    }
+
+    pub fn bind(&self, device: &wgpu::Device, layout: &wgpu::BindGroupLayout) -> wgpu::BindGroup {
+        let b = Self::BINDINGS;
+        bind(
+            device,
+            "scene",
+            layout,
+            &[
+                (b[0].1, self.nodes.as_entire_binding()),
+                (b[1].1, self.triangles.as_entire_binding()),
+                (b[2].1, self.materials.as_entire_binding()),
+                (b[3].1, self.lights.as_entire_binding()),
+            ],
+        )
+    }
+}
+
+/// `@group(1)`: the frame (its constants, the camera parameters, table and keys).
+pub(crate) struct FrameGroup {
+    frame: wgpu::Buffer,
+    camera: wgpu::Buffer,
+    camera_entries: wgpu::Buffer,
+    camera_keys: wgpu::Buffer,
+}
+
+impl FrameGroup {
+    /// `@group(1)`.
+    pub const GROUP: u32 = 1;
+    /// (WGSL name, binding).
+    pub const BINDINGS: [Binding; 4] = [
+        ("frame", 0),
+        ("camera", 1),
+        ("camera_entries", 2),
+        ("camera_keys", 3),
+    ];
+
+    pub fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+        let b = Self::BINDINGS;
+        layout(
+            device,
+            "frame",
+            &[
+                uniform_entry(b[0].1, false, size_of_u64::<FrameParams>()),
+                uniform_entry(b[1].1, false, size_of_u64::<CameraParams>()),
+                storage_entry(b[2].1, true, size_of_u64::<CameraEntry>()),
+                storage_entry(b[3].1, true, size_of_u64::<ExactKey>()),
+            ],
+        )
+    }
+
+    pub fn upload(device: &wgpu::Device, frame: &FrameParams, camera: &CameraTwin) -> FrameGroup {
+        FrameGroup {
+            frame: uniform_buffer(device, "frame", bytemuck::bytes_of(frame)),
+            camera: uniform_buffer(device, "camera", bytemuck::bytes_of(camera.params())),
+            camera_entries: storage_buffer(device, "camera table", camera.entries()),
+            camera_keys: storage_buffer(device, "camera keys", camera.keys()),
+        }
+    }
+
+    pub fn bind(&self, device: &wgpu::Device, layout: &wgpu::BindGroupLayout) -> wgpu::BindGroup {
+        let b = Self::BINDINGS;
+        bind(
+            device,
+            "frame",
+            layout,
+            &[
+                (b[0].1, self.frame.as_entire_binding()),
+                (b[1].1, self.camera.as_entire_binding()),
+                (b[2].1, self.camera_entries.as_entire_binding()),
+                (b[3].1, self.camera_keys.as_entire_binding()),
+            ],
+        )
+    }
+}
+
+/// Bytes a pixel takes in `accum` (vec4<f32>: rgb sum, distance).
+pub(crate) const ACCUM_BYTES: u64 = 16;
+/// Bytes a pixel takes in `first_hit` (u32).
+pub(crate) const FIRST_HIT_BYTES: u64 = 4;
+
+/// `@group(2)`: one dispatch's tile and sample (a dynamic offset into a table of
+/// `PassParams`), and the tile's accumulator and first hits.
+pub(crate) struct PassGroup {
+    pub pass_params: wgpu::Buffer,
+    pub accum: wgpu::Buffer,
+    pub first_hit: wgpu::Buffer,
+}
+
+impl PassGroup {
+    /// `@group(2)`.
+    pub const GROUP: u32 = 2;
+    /// (WGSL name, binding).
+    pub const BINDINGS: [Binding; 3] = [("pass_params", 0), ("accum", 1), ("first_hit", 2)];
+
+    pub fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+        let b = Self::BINDINGS;
+        layout(
+            device,
+            "pass",
+            &[
+                uniform_entry(b[0].1, true, size_of_u64::<PassParams>()),
+                storage_entry(b[1].1, false, ACCUM_BYTES),
+                storage_entry(b[2].1, false, FIRST_HIT_BYTES),
+            ],
+        )
+    }
+
+    /// Buffers for `passes` dispatches of `stride` bytes each, over tiles of at most
+    /// `tile_pixels` pixels.
+    pub fn create(device: &wgpu::Device, tile_pixels: u64, stride: u64, passes: u64) -> PassGroup {
+        let buffer = |label: &str, size: u64, usage: wgpu::BufferUsages| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size,
+                usage,
+                mapped_at_creation: false,
+            })
+        };
+        let out = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC;
+        PassGroup {
+            pass_params: buffer(
+                "pass table",
+                stride * passes,
+                wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            ),
+            accum: buffer("accumulator", tile_pixels * ACCUM_BYTES, out),
+            first_hit: buffer("first hit", tile_pixels * FIRST_HIT_BYTES, out),
+        }
+    }
+
+    pub fn bind(&self, device: &wgpu::Device, layout: &wgpu::BindGroupLayout) -> wgpu::BindGroup {
+        let b = Self::BINDINGS;
+        let pass = wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+            buffer: &self.pass_params,
+            offset: 0,
+            size: NonZeroU64::new(size_of_u64::<PassParams>()),
+        });
+        bind(
+            device,
+            "pass",
+            layout,
+            &[
+                (b[0].1, pass),
+                (b[1].1, self.accum.as_entire_binding()),
+                (b[2].1, self.first_hit.as_entire_binding()),
+            ],
+        )
+    }
+}
+
+/// `@group(3)`: the ray-list kernel's rays in and hits out.
+pub(crate) struct RayGroup {
+    pub rays: wgpu::Buffer,
+    pub hits: wgpu::Buffer,
+}
+
+impl RayGroup {
+    /// `@group(3)`.
+    pub const GROUP: u32 = 3;
+    /// (WGSL name, binding).
+    pub const BINDINGS: [Binding; 2] = [("trace_rays_in", 0), ("trace_hits_out", 1)];
+
+    pub fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+        let b = Self::BINDINGS;
+        layout(
+            device,
+            "rays",
+            &[
+                storage_entry(b[0].1, true, size_of_u64::<TraceRay>()),
+                storage_entry(b[1].1, false, size_of_u64::<TraceHit>()),
+            ],
+        )
+    }
+
+    pub fn upload(device: &wgpu::Device, rays: &[TraceRay]) -> RayGroup {
+        RayGroup {
+            rays: storage_buffer(device, "rays", rays),
+            hits: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("hits"),
+                size: (rays.len().max(1) * size_of::<TraceHit>()) as u64,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+                mapped_at_creation: false,
+            }),
+        }
+    }
+
+    pub fn bind(&self, device: &wgpu::Device, layout: &wgpu::BindGroupLayout) -> wgpu::BindGroup {
+        let b = Self::BINDINGS;
+        bind(
+            device,
+            "rays",
+            layout,
+            &[
+                (b[0].1, self.rays.as_entire_binding()),
+                (b[1].1, self.hits.as_entire_binding()),
+            ],
+        )
+    }
+}
+
+/// Each host type's group and bindings, for the naga contract test.
+#[cfg(test)]
+pub(crate) const GROUPS: [(&str, u32, &[Binding]); 4] = [
+    ("scene", SceneGroup::GROUP, &SceneGroup::BINDINGS),
+    ("frame", FrameGroup::GROUP, &FrameGroup::BINDINGS),
+    ("pass", PassGroup::GROUP, &PassGroup::BINDINGS),
+    ("rays", RayGroup::GROUP, &RayGroup::BINDINGS),
+];

@@ -1,0 +1,149 @@
+//! The shader module and its pipelines: the WGSL source, the workgroup sizes, and the
+//! render pipelines specialised by override constants, compiled on first use.
+
+use std::sync::Mutex;
+
+use crate::error::RenderError;
+use crate::layout::{CameraLookup, LightSet, RenderMode, MAX_WORKGROUP_INVOCATIONS};
+
+/// Workgroup width of the pixel kernel (the `WORKGROUP_X` override).
+pub const WORKGROUP_X: u32 = 8;
+/// Workgroup height of the pixel kernel (the `WORKGROUP_Y` override).
+pub const WORKGROUP_Y: u32 = 8;
+/// Workgroup size of the ray-list kernel (the `TRACE_WORKGROUP` override).
+pub const TRACE_WORKGROUP: u32 = 64;
+const _: () = assert!(WORKGROUP_X * WORKGROUP_Y <= MAX_WORKGROUP_INVOCATIONS);
+const _: () = assert!(TRACE_WORKGROUP <= MAX_WORKGROUP_INVOCATIONS);
+
+/// The WGSL source: the files of `shaders/`, concatenated in this order.
+pub const SHADER_SOURCE: [&str; 5] = [
+    include_str!("../../../../shaders/common.wgsl"),
+    include_str!("../../../../shaders/sampling.wgsl"),
+    include_str!("../../../../shaders/camera.wgsl"),
+    include_str!("../../../../shaders/traverse.wgsl"),
+    include_str!("../../../../shaders/shade.wgsl"),
+];
+
+/// A render pipeline's override constants: they let the compiler drop the other modes',
+/// lookups' and lights' code (llvmpipe compiles every branch otherwise).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct PipelineKey {
+    /// `RENDER_MODE`.
+    pub mode: RenderMode,
+    /// `CAMERA_LOOKUP`.
+    pub lookup: CameraLookup,
+    /// `SCENE_LIGHTS`.
+    pub lights: LightSet,
+}
+
+impl PipelineKey {
+    /// The ray-list kernel's constants (it reads none of them but must set them).
+    const TRACE: PipelineKey = PipelineKey {
+        mode: RenderMode::Shade,
+        lookup: CameraLookup::Nearest,
+        lights: LightSet::ALL,
+    };
+}
+
+/// The module, the render pipelines by key, and the ray-list pipeline.
+pub(crate) struct Pipelines {
+    module: wgpu::ShaderModule,
+    render_layout: wgpu::PipelineLayout,
+    render: Mutex<Vec<(PipelineKey, wgpu::ComputePipeline)>>,
+    pub trace: wgpu::ComputePipeline,
+}
+
+/// A kernel's pipeline, with the workgroup sizes and `key` as pipeline constants.
+fn create_pipeline(
+    device: &wgpu::Device,
+    module: &wgpu::ShaderModule,
+    layout: &wgpu::PipelineLayout,
+    entry: &str,
+    key: PipelineKey,
+) -> wgpu::ComputePipeline {
+    let constants = [
+        ("WORKGROUP_X", f64::from(WORKGROUP_X)),
+        ("WORKGROUP_Y", f64::from(WORKGROUP_Y)),
+        ("TRACE_WORKGROUP", f64::from(TRACE_WORKGROUP)),
+        ("RENDER_MODE", f64::from(key.mode as u32)),
+        ("CAMERA_LOOKUP", f64::from(key.lookup as u32)),
+        ("SCENE_LIGHTS", f64::from(key.lights.bits())),
+    ];
+    device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some(entry),
+        layout: Some(layout),
+        module,
+        entry_point: Some(entry),
+        compilation_options: wgpu::PipelineCompilationOptions {
+            constants: &constants,
+            zero_initialize_workgroup_memory: false,
+        },
+        cache: None,
+    })
+}
+
+impl Pipelines {
+    /// Compile the module and the ray-list pipeline (which validates the module); render
+    /// pipelines are compiled by [`Pipelines::render`] on first use.
+    ///
+    /// # Errors
+    /// `RenderError::Gpu` when the shader or the pipeline fails validation.
+    pub fn new(
+        device: &wgpu::Device,
+        groups: [&wgpu::BindGroupLayout; 4],
+    ) -> Result<Pipelines, RenderError> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let source: String = SHADER_SOURCE.concat();
+        let desc = wgpu::ShaderModuleDescriptor {
+            label: Some("shutter kernels"),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        };
+        let mut checks = wgpu::ShaderRuntimeChecks::checked();
+        // Naga's loop bounding adds a 64-bit counter to every loop iteration: measurable in
+        // the traversal loop on llvmpipe. Bounds checks stay on.
+        checks.force_loop_bounding = false;
+        // SAFETY: every loop in shaders/ terminates: the traversal loop clears one bit of a
+        // finite mask per iteration and pops a finite stack (the host refuses a BVH deeper
+        // than STACK_SIZE, see Scene::from_triangles); the others run to constants or to
+        // counts from the host (keys, lights).
+        let module = unsafe { device.create_shader_module_trusted(desc, checks) };
+        let [scene, frame, pass, rays] = groups;
+        let render_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("render"),
+            bind_group_layouts: &[Some(scene), Some(frame), Some(pass)],
+            immediate_size: 0,
+        });
+        let trace_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("trace"),
+            bind_group_layouts: &[Some(scene), None, None, Some(rays)],
+            immediate_size: 0,
+        });
+        let trace = create_pipeline(
+            device,
+            &module,
+            &trace_layout,
+            "trace_rays",
+            PipelineKey::TRACE,
+        );
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(format!("kernel compilation: {e}")));
+        }
+        Ok(Pipelines {
+            module,
+            render_layout,
+            render: Mutex::new(Vec::new()),
+            trace,
+        })
+    }
+
+    /// The render pipeline for `key`, compiled on first use.
+    pub fn render(&self, device: &wgpu::Device, key: PipelineKey) -> wgpu::ComputePipeline {
+        let mut cache = self.render.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, p)) = cache.iter().find(|(k, _)| *k == key) {
+            return p.clone();
+        }
+        let p = create_pipeline(device, &self.module, &self.render_layout, "render", key);
+        cache.push((key, p.clone()));
+        p
+    }
+}
