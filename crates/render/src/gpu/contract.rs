@@ -27,26 +27,21 @@ fn literal(m: &Module, e: naga::Handle<Expression>) -> Literal {
 
 /// The value of WGSL `const name`.
 fn constant(m: &Module, name: &str) -> Literal {
-    let (_, c) = m
+    let init = m
         .constants
         .iter()
-        .find(|(_, c)| c.name.as_deref() == Some(name))
-        .unwrap_or_else(|| panic!("the shaders have no `const {name}`"));
-    literal(m, c.init)
+        .find_map(|(_, c)| (c.name.as_deref() == Some(name)).then_some(c.init));
+    literal(m, init.unwrap_or_else(|| panic!("the shaders have no `const {name}`")))
 }
 
 /// The default of WGSL `override name`.
 fn override_default(m: &Module, name: &str) -> Literal {
-    let (_, o) = m
+    let init = m
         .overrides
         .iter()
-        .find(|(_, o)| o.name.as_deref() == Some(name))
-        .unwrap_or_else(|| panic!("the shaders have no `override {name}`"));
-    literal(
-        m,
-        o.init
-            .unwrap_or_else(|| panic!("`override {name}` has no default")),
-    )
+        .find_map(|(_, o)| (o.name.as_deref() == Some(name)).then_some(o.init));
+    let init = init.unwrap_or_else(|| panic!("the shaders have no `override {name}`"));
+    literal(m, init.unwrap_or_else(|| panic!("`override {name}` has no default")))
 }
 
 #[test]
