@@ -9,27 +9,27 @@
 use glam::{DMat4, DVec3};
 
 use crate::decompose::decompose;
+use crate::error::PathError;
 use crate::linalg::{frobenius3, linear};
+use crate::path::{CameraPath, CameraSample};
+use crate::pixel_error::{camera_direction, ErrorBound};
 use crate::slerp::angle_between as quat_angle;
-use crate::table::ErrorBound;
-use crate::{CameraPath, CameraSample, PathError};
 
 /// Most pixel corners measured along one image axis.
 pub const GRID_MAX: u32 = 129;
 
-/// Angular size of the central pixel, 2·atan(tan(fov/2)/height), radians.
-pub fn pixel_angle_at_centre(fov_deg: f64, height: u32) -> f64 {
-    2.0 * ((fov_deg.to_radians() / 2.0).tan() / height as f64).atan()
-}
+pub use crate::pixel_error::pixel_angle_at_centre;
 
-/// Camera-space ray (not normalised, z = −1) through pixel corner (px, py).
+/// Camera-space ray (not normalised, z = −1) through pixel corner (px, py):
+/// [`camera_direction`] at x = 2px/W − 1, y = 1 − 2py/H.
 pub fn camera_ray(fov_deg: f64, width: u32, height: u32, px: f64, py: f64) -> DVec3 {
     let t = (fov_deg.to_radians() / 2.0).tan();
     let aspect = width as f64 / height as f64;
-    DVec3::new(
-        (2.0 * px / width as f64 - 1.0) * aspect * t,
-        (1.0 - 2.0 * py / height as f64) * t,
-        -1.0,
+    camera_direction(
+        2.0 * px / width as f64 - 1.0,
+        1.0 - 2.0 * py / height as f64,
+        t,
+        aspect,
     )
 }
 
