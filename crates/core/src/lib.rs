@@ -28,8 +28,8 @@
 //! let (table, bound) = CameraTable::auto(&path, 0.0, 1.0, Lookup::Linear, budget)?;
 //! assert!(bound.max_error_px <= 0.25);
 //! // What a renderer uploads: one f32 camera-to-world matrix per entry.
-//! let upload: Vec<[f32; 16]> = table.entries.iter().map(|e| e.world_from_camera.as_mat4().to_cols_array()).collect();
-//! assert_eq!(upload.len(), table.entries.len());
+//! let upload: Vec<[f32; 16]> = table.entries().iter().map(|e| e.world_from_camera.as_mat4().to_cols_array()).collect();
+//! assert_eq!(upload.len(), table.len());
 //! // And what a ray at time 0.3 sees.
 //! let m = table.linear(0.3).world_from_camera;
 //! assert!((m.w_axis.truncate() - DVec3::new(1.0, 1.0, 8.0)).length() < 1e-12);

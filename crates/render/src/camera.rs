@@ -108,7 +108,7 @@ impl FrameCamera {
 
     /// Number of table entries (0 for the exact evaluation).
     pub fn table_len(&self) -> usize {
-        self.table.as_ref().map_or(0, |t| t.entries.len())
+        self.table.as_ref().map_or(0, |t| t.entries().len())
     }
 
     /// The table's bound on the ray error, pixels, when known (`TableSize::Auto`, static).
@@ -170,7 +170,7 @@ impl FrameCamera {
         };
         if let Some(table) = &self.table {
             entries = table
-                .entries
+                .entries()
                 .iter()
                 .map(|e| CameraEntry {
                     world_from_camera: relative(&e.world_from_camera),

@@ -232,7 +232,7 @@ fn one(cfg: &SweepConfig, scheme: Scheme, bp: &BenchPath, sweep: &Mutex<Sweep>) 
     // Tables of fixed size.
     for &n in &cfg.table_sizes {
         let table = CameraTable::uniform(&path, 0.0, 1.0, n);
-        let t32 = F32Table::new(&table.entries, origin);
+        let t32 = F32Table::new(table.entries(), origin);
         let xs = table_times(n, cfg.per_interval, cfg.max_intervals);
         let evals: Vec<Eval<'_>> = vec![
             Box::new(|x: f64| w(t32.nearest(x as f32))),
@@ -257,8 +257,8 @@ fn one(cfg: &SweepConfig, scheme: Scheme, bp: &BenchPath, sweep: &Mutex<Sweep>) 
                 };
                 match auto_table(&path, lookup, budget) {
                     Ok((table, bound)) => {
-                        let n = table.entries.len();
-                        let t32 = F32Table::new(&table.entries, origin);
+                        let n = table.entries().len();
+                        let t32 = F32Table::new(table.entries(), origin);
                         let xs = table_times(n, cfg.per_interval, cfg.max_intervals);
                         let evals: Vec<Eval<'_>> = vec![Box::new(|x: f64| {
                             w(if lookup == Lookup::Nearest {

@@ -284,7 +284,7 @@ mod tests {
         let origin = render_origin(&path, 0.0, 1.0);
         for n in [2, 3, 17, 64] {
             let table = CameraTable::uniform(&path, 0.0, 1.0, n);
-            let t32 = F32Table::new(&table.entries, origin);
+            let t32 = F32Table::new(table.entries(), origin);
             for i in 0..=40 {
                 let x = i as f64 / 40.0;
                 let (a, _) = t32.nearest(x as f32).to_world(origin);

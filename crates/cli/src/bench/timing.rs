@@ -113,7 +113,7 @@ pub fn run(
             if scheme == Scheme::TrsSlerp && bp.name == lookup_path {
                 for &n in lookup_sizes {
                     let table = CameraTable::uniform(&path, 0.0, 1.0, n);
-                    let t32 = F32Table::new(&table.entries, origin);
+                    let t32 = F32Table::new(table.entries(), origin);
                     let lookups: [(&'static str, Timing); 4] = [
                         (
                             "table-nearest-f64",

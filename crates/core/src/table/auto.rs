@@ -288,7 +288,7 @@ mod tests {
             let p = CameraPath::new(scheme, vec![k(0.0), k(1.0)]).unwrap();
             for lookup in [Lookup::Nearest, Lookup::Linear, Lookup::Exact] {
                 let (t, b) = CameraTable::auto(&p, 0.0, 1.0, lookup, budget).unwrap();
-                assert_eq!(t.entries.len(), 1, "{scheme}");
+                assert_eq!(t.len(), 1, "{scheme}");
                 assert_eq!(b, ErrorBound::ZERO);
             }
         }
@@ -299,7 +299,6 @@ mod tests {
             CameraTable::auto(&p, 0.2, 0.9, Lookup::Nearest, budget)
                 .unwrap()
                 .0
-                .entries
                 .len(),
             1
         );
@@ -307,7 +306,6 @@ mod tests {
             CameraTable::auto(&p, 0.2, 1.5, Lookup::Nearest, budget)
                 .unwrap()
                 .0
-                .entries
                 .len()
                 > 1
         );
@@ -317,7 +315,6 @@ mod tests {
             CameraTable::auto(&p, 0.5, 0.5, Lookup::Linear, budget)
                 .unwrap()
                 .0
-                .entries
                 .len(),
             1
         );
@@ -350,7 +347,7 @@ mod tests {
             // Three keys on a line at constant speed.
             let p = CameraPath::new(scheme, vec![k(0.0, 0.0), k(0.5, 2.0), k(1.0, 4.0)]).unwrap();
             let (t, b) = CameraTable::auto(&p, 0.0, 1.0, Lookup::Linear, budget).unwrap();
-            assert_eq!(t.entries.len(), 2, "{scheme}");
+            assert_eq!(t.len(), 2, "{scheme}");
             assert!(b.max_error_px < 1e-9, "{scheme}: {b}");
             for i in 0..=50 {
                 let time = i as f64 / 50.0;
@@ -362,10 +359,10 @@ mod tests {
             }
             // Ray directions do not change; eye offsets do, at a depth.
             let (t, _) = CameraTable::auto(&p, 0.0, 1.0, Lookup::Nearest, budget).unwrap();
-            assert_eq!(t.entries.len(), 2);
+            assert_eq!(t.len(), 2);
             let (t, b) =
                 CameraTable::auto_at_depth(&p, 0.0, 1.0, Lookup::Nearest, budget, 10.0).unwrap();
-            assert!(t.entries.len() > 2 && b.max_error_px <= 0.01);
+            assert!(t.len() > 2 && b.max_error_px <= 0.01);
         }
         // Not at constant speed: linear lookup no longer exact, the budget decides.
         let p = CameraPath::new(
@@ -375,7 +372,7 @@ mod tests {
         .unwrap();
         let (t, _) =
             CameraTable::auto_at_depth(&p, 0.0, 1.0, Lookup::Linear, budget, 10.0).unwrap();
-        assert!(t.entries.len() > 2);
+        assert!(t.len() > 2);
     }
 
     #[test]
@@ -391,7 +388,7 @@ mod tests {
                     let start = std::time::Instant::now();
                     let (t, b) = CameraTable::auto(&path, 0.0, 1.0, lookup, budget).unwrap();
                     let took = start.elapsed();
-                    let n = t.entries.len();
+                    let n = t.len();
                     assert!(b.max_error_px <= px);
                     assert_eq!(b, t.error_bound(&path, lookup, 640, 480));
                     if n > 2 {

@@ -470,7 +470,7 @@ mod tests {
             let (table, bound) =
                 CameraTable::auto(&path, 0.0, 1.0, Lookup::Linear, budget).unwrap();
             // Dense in the middle of the shutter, where the view turns fastest.
-            let n = table.entries.len();
+            let n = table.len();
             let steps = 4000;
             let worst = (0..=steps)
                 .map(|i| {

@@ -27,15 +27,16 @@ pub struct ErrorBudget {
     pub max_error_px: f64,
 }
 
-/// N camera samples at x_i = i/(N−1) of the shutter [open, close].
+/// N ≥ 1 camera samples at x_i = i/(N−1) of the shutter [open, close].
+///
+/// The fields are private so that every table holds at least one entry: the
+/// constructors ([`CameraTable::uniform`], [`CameraTable::auto`]) cannot make an empty
+/// one, and the lookups index without a check.
 #[derive(Clone, Debug)]
 pub struct CameraTable {
-    /// Shutter open (key time).
-    pub open: f64,
-    /// Shutter close (key time).
-    pub close: f64,
-    /// Entries.
-    pub entries: Vec<CameraSample>,
+    open: f64,
+    close: f64,
+    entries: Vec<CameraSample>,
 }
 
 /// Element-wise a·(1−w) + b·w of two samples, matrix and fov (the shader's `mix`).
@@ -67,6 +68,27 @@ impl CameraTable {
             close,
             entries,
         }
+    }
+
+    /// The entries, in time order (never empty).
+    pub fn entries(&self) -> &[CameraSample] {
+        &self.entries
+    }
+
+    /// Shutter open (key time) of the first entry.
+    pub fn open(&self) -> f64 {
+        self.open
+    }
+
+    /// Shutter close (key time) of the last entry.
+    pub fn close(&self) -> f64 {
+        self.close
+    }
+
+    /// Number of entries N (≥ 1).
+    #[allow(clippy::len_without_is_empty)] // a table is never empty
+    pub fn len(&self) -> usize {
+        self.entries.len()
     }
 
     /// The shutter fraction x = clamp((t − open)/(close − open), 0, 1); 0 for an empty
@@ -124,38 +146,44 @@ mod tests {
     fn uniform_entries_and_lookups_at_entries() {
         let path = &test_paths()[4];
         let t = CameraTable::uniform(path, 0.2, 0.9, 8);
-        assert_eq!(t.entries.len(), 8);
-        for (i, e) in t.entries.iter().enumerate() {
+        assert_eq!(t.len(), 8);
+        for (i, e) in t.entries().iter().enumerate() {
             let x = i as f64 / 7.0;
             let time = 0.2 * (1.0 - x) + 0.9 * x;
             assert_eq!(*e, path.sample(time));
             assert_eq!(t.nearest(time).world_from_camera, e.world_from_camera);
         }
-        assert_eq!(t.entries[0], path.sample(0.2));
-        assert_eq!(t.entries[7], path.sample(0.9));
-        assert_eq!(t.linear(0.2), t.entries[0]);
-        assert_eq!(t.linear(0.9), t.entries[7]);
+        assert_eq!(t.entries()[0], path.sample(0.2));
+        assert_eq!(t.entries()[7], path.sample(0.9));
+        assert_eq!(t.linear(0.2), t.entries()[0]);
+        assert_eq!(t.linear(0.9), t.entries()[7]);
         // Clamped outside.
-        assert_eq!(t.nearest(-5.0), t.entries[0]);
-        assert_eq!(t.linear(5.0), t.entries[7]);
-        assert_eq!(t.linear(f64::NAN), t.entries[0]);
+        assert_eq!(t.nearest(-5.0), t.entries()[0]);
+        assert_eq!(t.linear(5.0), t.entries()[7]);
+        assert_eq!(t.linear(f64::NAN), t.entries()[0]);
         // Linear at the middle of a cell is the element-wise average, fov included.
         let mid = 0.2 + 0.7 * 2.5 / 7.0;
         let l = t.linear(mid);
-        let want = (t.entries[2].world_from_camera + t.entries[3].world_from_camera) * 0.5;
+        let want = (t.entries()[2].world_from_camera + t.entries()[3].world_from_camera) * 0.5;
         assert!((l.world_from_camera - want)
             .abs()
             .to_cols_array()
             .iter()
             .all(|&d| d < 1e-15));
-        assert!((l.fov_deg - 0.5 * (t.entries[2].fov_deg + t.entries[3].fov_deg)).abs() < 1e-13);
+        assert!(
+            (l.fov_deg - 0.5 * (t.entries()[2].fov_deg + t.entries()[3].fov_deg)).abs() < 1e-13
+        );
         // Nearest: floor(x·(N−1) + ½) — just below the half goes down, at it goes up.
         let below = 0.2 + 0.7 * (2.5 - 1e-9) / 7.0;
-        assert_eq!(t.nearest(below), t.entries[2]);
-        assert_eq!(t.nearest(0.2 + 0.7 * 2.6 / 7.0), t.entries[3]);
+        assert_eq!(t.nearest(below), t.entries()[2]);
+        assert_eq!(t.nearest(0.2 + 0.7 * 2.6 / 7.0), t.entries()[3]);
         let one = CameraTable::uniform(path, 0.2, 0.9, 1);
-        assert_eq!(one.entries, vec![path.sample(0.2)]);
-        assert_eq!(one.linear(0.5), one.entries[0]);
+        assert_eq!(one.entries(), vec![path.sample(0.2)]);
+        assert_eq!(one.linear(0.5), one.entries()[0]);
+        // No constructor makes an empty table: N = 0 is one entry too.
+        let zero = CameraTable::uniform(path, 0.2, 0.9, 0);
+        assert_eq!(zero.len(), 1);
+        assert_eq!(zero.nearest(0.5), path.sample(0.2));
     }
 
     #[test]

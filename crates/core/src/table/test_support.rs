@@ -53,7 +53,7 @@ pub(super) fn measured_angle(
 ) -> f64 {
     let mut worst: f64 = 0.0;
     for i in 0..=times {
-        let t = table.open + (table.close - table.open) * i as f64 / times as f64;
+        let t = table.open() + (table.close() - table.open()) * i as f64 / times as f64;
         let q = table.lookup(path, lookup, t);
         let p = path.sample(t);
         worst = worst.max(sample_angle(&q, &p, w, h));
