@@ -81,13 +81,13 @@ fn apply_overrides(scene: &mut SceneDesc, scheme: Option<Scheme>, o: &Overrides)
         scene.camera.table = match t.as_str() {
             "auto" => TableSize::Auto,
             n => match n.parse::<usize>() {
-                Ok(n) if (1..=shutter_core::scene::MAX_TABLE_ENTRIES).contains(&n) => {
+                Ok(n) if (1..=shutter_core::table::TABLE_FIXED_MAX).contains(&n) => {
                     TableSize::Fixed(n)
                 }
                 _ => {
                     return Err(bad(anyhow::anyhow!(
                         "--table `{t}`: expected `auto` or a number of entries in 1..={}",
-                        shutter_core::scene::MAX_TABLE_ENTRIES
+                        shutter_core::table::TABLE_FIXED_MAX
                     )))
                 }
             },

@@ -101,5 +101,4 @@ pub struct SceneDesc {
 mod file;
 pub use file::{
     load_camera, load_scene, parse_camera, parse_scene, SceneError, MAX_IMAGE_SIDE, MAX_SPP,
-    MAX_TABLE_ENTRIES,
 };

@@ -75,9 +75,5 @@ pub const POLAR_RESIDUAL: f64 = 1e-12;
 /// ~ε/θ² relative; the truncated series is exact to ~1e-19 there.
 pub const SMALL_ANGLE: f64 = 0.05;
 
-/// Largest table `CameraTable::auto` builds: 65536 entries of 4×4 f32 is 4 MiB, the
-/// most a camera table should cost on the GPU.
-pub const TABLE_MAX_ENTRIES: usize = 65536;
-
 /// Safety factor on the second differences that estimate sup‖E''‖ in the table bound.
 pub const BOUND_CURVATURE_SAFETY: f64 = 2.0;

@@ -16,6 +16,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::{AreaLight, CameraDesc, ImageSettings, MeshDesc, SceneDesc, Sun, TableSize};
+use crate::table::TABLE_FIXED_MAX;
 use crate::{CameraPath, Key, LookAt, Lookup, Pose, Scheme, Shutter, TimeWarp};
 
 /// Largest image side accepted, pixels: 16384 covers 16K renders; beyond it a typo is
@@ -23,8 +24,6 @@ use crate::{CameraPath, Key, LookAt, Lookup, Pose, Scheme, Shutter, TimeWarp};
 pub const MAX_IMAGE_SIDE: u32 = 16_384;
 /// Largest samples per pixel accepted.
 pub const MAX_SPP: u32 = 1 << 16;
-/// Largest explicit table size accepted.
-pub const MAX_TABLE_ENTRIES: usize = 1 << 20;
 
 /// A scene-file error: `file:line:col: message`.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -414,14 +413,14 @@ fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
         None => TableSize::Auto,
         Some(t) => match t.get_ref() {
             RawTable::Name(n) if n == "auto" => TableSize::Auto,
-            RawTable::Count(n) if *n >= 1 && *n as u64 <= MAX_TABLE_ENTRIES as u64 => {
+            RawTable::Count(n) if *n >= 1 && *n as u64 <= TABLE_FIXED_MAX as u64 => {
                 TableSize::Fixed(*n as usize)
             }
             _ => {
                 return Err(Located::new(
                     t.span(),
                     format!(
-                        "`camera.table` must be \"auto\" or a number of entries in 1..={MAX_TABLE_ENTRIES}"
+                        "`camera.table` must be \"auto\" or a number of entries in 1..={TABLE_FIXED_MAX}"
                     ),
                 ))
             }

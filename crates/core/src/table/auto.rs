@@ -1,12 +1,11 @@
 //! Choosing the table size: the smallest table that meets an error budget, found by a
 //! scan and an interpolation search on the bound's scaling law.
 
-use super::{CameraTable, ErrorBudget, Lookup};
+use super::{CameraTable, ErrorBudget, Lookup, TABLE_AUTO_MAX};
 use crate::error::PathError;
 use crate::linalg::linear;
 use crate::path::CameraPath;
 use crate::pixel_error::ErrorBound;
-use crate::tolerance::TABLE_MAX_ENTRIES;
 
 /// `auto` with linear lookup tries every N up to this one before searching.
 const LINEAR_SCAN: usize = 40;
@@ -23,7 +22,7 @@ impl CameraTable {
     /// bound is not monotone in N there: an entry on a key time removes the kink's
     /// first-order error); beyond that an interpolation search on the scaling law
     /// bound ∝ (N − 1)⁻ᵖ (p = 1 nearest, 2 linear) that ends with N meeting the budget and
-    /// the next smaller candidate not, up to [`TABLE_MAX_ENTRIES`]. For `Linear` with key
+    /// the next smaller candidate not, up to [`TABLE_AUTO_MAX`]. For `Linear` with key
     /// times inside the shutter at simple fractions p/q (q ≤ 64) the candidates are first
     /// the N with an entry on every such key. Every returned table's bound is computed,
     /// not predicted.
@@ -113,7 +112,7 @@ impl CameraTable {
         }
         search(scanned, 1, p, &bound_of, budget.max_error_px).map_err(|best_px| {
             PathError::BudgetUnreachable {
-                cap: TABLE_MAX_ENTRIES,
+                cap: TABLE_AUTO_MAX,
                 budget_px: budget.max_error_px,
                 best_px,
             }
@@ -124,7 +123,7 @@ impl CameraTable {
 /// Interpolation search over N = 1 + step·m for the smallest m whose table meets
 /// `budget_px`, given that every N ≤ `scanned` fails: a guess from the scaling law
 /// bound ∝ (N − 1)⁻ᵖ, kept inside the bracket (lo fails, hi meets), bisection after 8
-/// guesses; it ends with hi − lo = 1 step. `Err(best_px)` when N ≤ TABLE_MAX_ENTRIES
+/// guesses; it ends with hi − lo = 1 step. `Err(best_px)` when N ≤ TABLE_AUTO_MAX
 /// cannot meet it.
 fn search(
     scanned: usize,
@@ -133,7 +132,7 @@ fn search(
     bound_of: &dyn Fn(usize) -> (CameraTable, ErrorBound),
     budget_px: f64,
 ) -> Result<(CameraTable, ErrorBound), f64> {
-    let m_max = (TABLE_MAX_ENTRIES - 1) / step;
+    let m_max = (TABLE_AUTO_MAX - 1) / step;
     let mut lo = (scanned - 1) / step; // largest m known to fail
     if lo >= m_max {
         return Err(f64::INFINITY);

@@ -16,6 +16,16 @@ pub use lookup::{Lookup, UnknownLookup};
 
 use crate::path::{CameraPath, CameraSample};
 
+/// Largest table [`CameraTable::auto`] picks: 65536 entries of 4×4 f32 is 4 MiB, the
+/// most a camera table should cost on the GPU when the size is chosen for the user.
+pub const TABLE_AUTO_MAX: usize = 65536;
+
+/// Largest table size a scene file or the CLI may ask for explicitly (`table = N`,
+/// `--table N`): 2²⁰ entries (64 MiB as 4×4 f32 matrices), above [`TABLE_AUTO_MAX`]
+/// so that a user can go past what `auto` would pick; beyond it a typo is likelier
+/// than intent.
+pub const TABLE_FIXED_MAX: usize = 1 << 20;
+
 /// The error budget a table must meet.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ErrorBudget {
