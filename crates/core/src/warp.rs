@@ -4,7 +4,9 @@
 //! maps it to w(u), and the ray's key time is open·(1 − w) + close·w. A warp whose
 //! slope is small near one end puts more rays (ray times) there.
 
-use crate::PathError;
+use std::str::FromStr;
+
+use crate::error::PathError;
 
 /// A monotone map of the shutter fraction u ∈ [0, 1] onto itself, w(0) = 0, w(1) = 1.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,6 +27,27 @@ pub enum TimeWarp {
 }
 
 impl TimeWarp {
+    /// The warps named by a single word, in the order the scene format lists them
+    /// ([`TimeWarp::Bias`] takes a parameter: `{ bias = b }` in a scene file).
+    pub const NAMED: [TimeWarp; 4] = [
+        TimeWarp::Linear,
+        TimeWarp::EaseIn,
+        TimeWarp::EaseOut,
+        TimeWarp::Smoothstep,
+    ];
+
+    /// The warp's name as scene files spell it: `linear`, `ease-in`, `ease-out`,
+    /// `smoothstep`, and `bias` for [`TimeWarp::Bias`] (whatever its parameter).
+    pub fn name(&self) -> &'static str {
+        match self {
+            TimeWarp::Linear => "linear",
+            TimeWarp::EaseIn => "ease-in",
+            TimeWarp::EaseOut => "ease-out",
+            TimeWarp::Smoothstep => "smoothstep",
+            TimeWarp::Bias(_) => "bias",
+        }
+    }
+
     /// A validated [`TimeWarp::Bias`].
     ///
     /// # Errors
@@ -58,6 +81,23 @@ impl TimeWarp {
             TimeWarp::Smoothstep => u * u * (3.0 - 2.0 * u),
             TimeWarp::Bias(b) => u.powf(bias_exponent(b)),
         }
+    }
+}
+
+/// The error of parsing a warp name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown warp `{0}`: expected linear, ease-in, ease-out, smoothstep or {{ bias = b }} with 0 < b < 1")]
+pub struct UnknownWarp(pub String);
+
+impl FromStr for TimeWarp {
+    type Err = UnknownWarp;
+    /// One of [`TimeWarp::NAMED`] by its [`TimeWarp::name`]; `bias` needs its
+    /// parameter and is refused.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        TimeWarp::NAMED
+            .into_iter()
+            .find(|w| w.name() == s)
+            .ok_or_else(|| UnknownWarp(s.to_string()))
     }
 }
 
@@ -146,6 +186,22 @@ mod tests {
                 prev = v;
             }
         }
+    }
+
+    #[test]
+    fn names_round_trip() {
+        for w in TimeWarp::NAMED {
+            assert_eq!(w.name().parse::<TimeWarp>(), Ok(w));
+        }
+        assert_eq!(TimeWarp::Bias(0.3).name(), "bias");
+        assert_eq!(
+            "bias".parse::<TimeWarp>(),
+            Err(UnknownWarp("bias".to_string()))
+        );
+        assert_eq!(
+            "wobbly".parse::<TimeWarp>().unwrap_err().to_string(),
+            "unknown warp `wobbly`: expected linear, ease-in, ease-out, smoothstep or { bias = b } with 0 < b < 1"
+        );
     }
 
     #[test]

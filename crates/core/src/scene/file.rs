@@ -371,20 +371,9 @@ fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
     let warp = match &c.warp {
         None => TimeWarp::Linear,
         Some(w) => match w.get_ref() {
-            RawWarp::Name(n) => match n.as_str() {
-                "linear" => TimeWarp::Linear,
-                "ease-in" => TimeWarp::EaseIn,
-                "ease-out" => TimeWarp::EaseOut,
-                "smoothstep" => TimeWarp::Smoothstep,
-                _ => {
-                    return Err(Located::new(
-                        w.span(),
-                        format!(
-                            "`camera.warp`: unknown warp `{n}`: expected linear, ease-in, ease-out, smoothstep or {{ bias = b }} with 0 < b < 1"
-                        ),
-                    ))
-                }
-            },
+            RawWarp::Name(n) => n
+                .parse::<TimeWarp>()
+                .map_err(|e| Located::new(w.span(), format!("`camera.warp`: {e}")))?,
             RawWarp::Bias { bias } => {
                 if !(*bias > 0.0 && *bias < 1.0) {
                     return Err(Located::new(
@@ -907,6 +896,23 @@ radiance = [0.1, 0.2, 0.3]
             assert_ne!(text, EXAMPLE, "{from}");
             let (_, _, msg) = err(&text);
             assert!(msg.contains(needle), "{to}: {msg}");
+        }
+    }
+
+    #[test]
+    fn unknown_warp_message() {
+        let text = EXAMPLE.replace("warp = { bias = 0.7 }", "warp = \"wobbly\"");
+        let (line, col, msg) = err(&text);
+        let want = text.lines().position(|l| l == "warp = \"wobbly\"").unwrap() + 1;
+        assert_eq!((line, col), (want, 8));
+        assert_eq!(
+            msg,
+            "`camera.warp`: unknown warp `wobbly`: expected linear, ease-in, ease-out, smoothstep or { bias = b } with 0 < b < 1"
+        );
+        for name in ["linear", "ease-in", "ease-out", "smoothstep"] {
+            let text = EXAMPLE.replace("warp = { bias = 0.7 }", &format!("warp = \"{name}\""));
+            let s = parse_scene(&text, Path::new("s/scene.toml")).unwrap();
+            assert_eq!(s.camera.shutter.warp.name(), name);
         }
     }
 
