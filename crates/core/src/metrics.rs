@@ -210,7 +210,8 @@ pub fn angular_speed(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Key, LookAt, Pose, Scheme};
+    use crate::path::Key;
+    use crate::scheme::Scheme;
     use glam::DMat3;
 
     fn cam(m: DMat4, fov_deg: f64) -> CameraSample {
@@ -264,15 +265,7 @@ mod tests {
     #[test]
     fn rigidity_and_angular_speed() {
         let eye = DVec3::new(1.0, 1.0, 8.0);
-        let k = |t, up| Key {
-            time: t,
-            pose: Pose::LookAt(LookAt {
-                eye,
-                look: DVec3::ZERO,
-                up,
-            }),
-            fov_deg: 40.0,
-        };
+        let k = |t, up| Key::look_at(t, eye, DVec3::ZERO, up, 40.0);
         let keys = vec![k(0.0, DVec3::Y), k(1.0, DVec3::X)];
         let ml = CameraPath::new(Scheme::MatrixLerp, keys.clone()).unwrap();
         let r = rigidity(&ml.world_from_camera(0.5));

@@ -1,6 +1,6 @@
 //! Camera paths: keys at increasing times and a scheme that interpolates between them.
 
-use glam::DMat4;
+use glam::{DMat4, DVec3};
 
 use crate::decompose::{check_linear, decompose, Trs};
 use crate::linalg::{is_affine, linear};
@@ -26,6 +26,19 @@ pub struct Key {
     pub pose: Pose,
     /// Vertical field of view, degrees, in (0, 180).
     pub fov_deg: f64,
+}
+
+impl Key {
+    /// A LookAt key: the camera at `eye` looking at `look` with `up` roughly up
+    /// ([`LookAt`]), vertical fov `fov_deg` degrees, at key time `time`. Nothing is
+    /// checked here; [`CameraPath::new`] validates the key.
+    pub fn look_at(time: f64, eye: DVec3, look: DVec3, up: DVec3, fov_deg: f64) -> Key {
+        Key {
+            time,
+            pose: Pose::LookAt(LookAt { eye, look, up }),
+            fov_deg,
+        }
+    }
 }
 
 /// The camera at one time: its camera-to-world matrix and vertical fov.

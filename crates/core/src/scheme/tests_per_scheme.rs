@@ -42,12 +42,9 @@ fn mkey(time: f64, m: DMat4) -> Key {
     }
 }
 
+/// A LookAt key with a 40° fov.
 fn lkey(time: f64, eye: DVec3, look: DVec3, up: DVec3) -> Key {
-    Key {
-        time,
-        pose: Pose::LookAt(LookAt { eye, look, up }),
-        fov_deg: 40.0,
-    }
+    Key::look_at(time, eye, look, up, 40.0)
 }
 
 fn dist3(a: &DMat3, b: &DMat3) -> f64 {

@@ -268,8 +268,9 @@ fn linear_exact(path: &CameraPath, open: f64, close: f64) -> bool {
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::{lkey, measured_angle, test_paths};
+    use super::super::test_support::{measured_angle, test_paths};
     use super::*;
+    use crate::path::Key;
     use crate::pixel_error::pixel_angle_at_centre;
     use crate::Scheme;
     use glam::DVec3;
@@ -277,7 +278,7 @@ mod tests {
     #[test]
     fn static_path_is_one_entry() {
         let eye = DVec3::new(1.0, 1.0, 8.0);
-        let k = |t| lkey(t, eye, DVec3::ZERO, DVec3::Y, 40.0);
+        let k = |t| Key::look_at(t, eye, DVec3::ZERO, DVec3::Y, 40.0);
         let budget = ErrorBudget {
             width: 640,
             height: 480,
@@ -292,7 +293,7 @@ mod tests {
             }
         }
         // Static over the shutter only: moving keys outside it.
-        let moving = lkey(2.0, eye + DVec3::X, DVec3::ZERO, DVec3::Y, 40.0);
+        let moving = Key::look_at(2.0, eye + DVec3::X, DVec3::ZERO, DVec3::Y, 40.0);
         let p = CameraPath::new(Scheme::TrsSlerp, vec![k(0.0), k(1.0), moving]).unwrap();
         assert_eq!(
             CameraTable::auto(&p, 0.2, 0.9, Lookup::Nearest, budget)
@@ -327,7 +328,7 @@ mod tests {
             max_error_px: 0.01,
         };
         let k = |t: f64, x: f64| {
-            lkey(
+            Key::look_at(
                 t,
                 DVec3::new(x, 1.0, 8.0),
                 DVec3::new(x, 0.0, 0.0),
@@ -452,8 +453,8 @@ mod tests {
         // matrix-lerp through a 180° roll collapses the camera mid-shutter: no table helps.
         let eye = DVec3::new(0.0, 0.0, 5.0);
         let keys = vec![
-            lkey(0.0, eye, DVec3::ZERO, DVec3::Y, 40.0),
-            lkey(1.0, eye, DVec3::ZERO, -DVec3::Y, 40.0),
+            Key::look_at(0.0, eye, DVec3::ZERO, DVec3::Y, 40.0),
+            Key::look_at(1.0, eye, DVec3::ZERO, -DVec3::Y, 40.0),
         ];
         let p = CameraPath::new(Scheme::MatrixLerp, keys).unwrap();
         assert!(p.world_from_camera(0.5).is_finite());

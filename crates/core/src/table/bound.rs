@@ -402,7 +402,7 @@ impl CameraTable {
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::{lkey, measured_angle, sample_angle, test_paths};
+    use super::super::test_support::{measured_angle, sample_angle, test_paths};
     use super::*;
     use crate::path::Key;
     use crate::table::ErrorBudget;
@@ -455,8 +455,8 @@ mod tests {
         let path = CameraPath::new(
             Scheme::LookAtLerp,
             vec![
-                lkey(0.0, eye, look(0.0), DVec3::Y, 40.0),
-                lkey(1.0, eye, look(179.0), DVec3::Y, 40.0),
+                Key::look_at(0.0, eye, look(0.0), DVec3::Y, 40.0),
+                Key::look_at(1.0, eye, look(179.0), DVec3::Y, 40.0),
             ],
         )
         .unwrap();
@@ -508,7 +508,7 @@ mod tests {
             let keys: Vec<Key> = (0..3)
                 .map(|i| {
                     let eye = DVec3::from_array(eyes[i]) + DVec3::new(0.0, 0.0, 10.0);
-                    lkey(i as f64 * 0.5, eye, DVec3::from_array(looks[i]), DVec3::Y, fovs[i])
+                    Key::look_at(i as f64 * 0.5, eye, DVec3::from_array(looks[i]), DVec3::Y, fovs[i])
                 })
                 .collect();
             let Ok(path) = CameraPath::new(Scheme::ALL[scheme], keys) else { return Ok(()) };

@@ -3,28 +3,20 @@
 use glam::DVec3;
 
 use super::{CameraTable, Lookup};
-use crate::path::{CameraPath, CameraSample, Key, Pose};
-use crate::{LookAt, Scheme};
-
-pub(super) fn lkey(time: f64, eye: DVec3, look: DVec3, up: DVec3, fov_deg: f64) -> Key {
-    Key {
-        time,
-        pose: Pose::LookAt(LookAt { eye, look, up }),
-        fov_deg,
-    }
-}
+use crate::path::{CameraPath, CameraSample, Key};
+use crate::Scheme;
 
 /// Paths of every scheme with rotation, translation and fov change.
 pub(super) fn test_paths() -> Vec<CameraPath> {
     let eye = DVec3::new(1.0, 1.0, 8.0);
     let roll = vec![
-        lkey(0.0, eye, DVec3::ZERO, DVec3::Y, 40.0),
-        lkey(1.0, eye, DVec3::ZERO, DVec3::X, 40.0),
+        Key::look_at(0.0, eye, DVec3::ZERO, DVec3::Y, 40.0),
+        Key::look_at(1.0, eye, DVec3::ZERO, DVec3::X, 40.0),
     ];
     let orbit = vec![
-        lkey(0.0, DVec3::new(8.0, 1.0, 0.0), DVec3::ZERO, DVec3::Y, 50.0),
-        lkey(0.4, DVec3::new(0.0, 2.0, 8.0), DVec3::ZERO, DVec3::Y, 35.0),
-        lkey(
+        Key::look_at(0.0, DVec3::new(8.0, 1.0, 0.0), DVec3::ZERO, DVec3::Y, 50.0),
+        Key::look_at(0.4, DVec3::new(0.0, 2.0, 8.0), DVec3::ZERO, DVec3::Y, 35.0),
+        Key::look_at(
             1.0,
             DVec3::new(-8.0, 1.0, 1.0),
             DVec3::new(0.0, 1.0, 0.0),
