@@ -96,6 +96,8 @@ pub struct CameraPath {
     /// What the path returns at each key time.
     at_keys: Vec<DMat4>,
     lookats: Vec<LookAt>,
+    /// decompose(key matrix) of each key, for the schemes built on it; else empty.
+    trs: Vec<Trs>,
     segments: Vec<Segment>,
 }
 
@@ -232,6 +234,7 @@ impl CameraPath {
             matrices,
             at_keys,
             lookats,
+            trs,
             segments,
         })
     }
@@ -258,6 +261,15 @@ impl CameraPath {
     /// must lerp these, not the LookAt forms of [`CameraPath::key_matrices`].
     pub fn key_lookats(&self) -> &[LookAt] {
         &self.lookats
+    }
+
+    /// The polar decomposition T·R·S of each key's matrix ([`decompose`] of
+    /// [`CameraPath::key_matrices`], bit for bit), as the path computed it: `Some` for
+    /// the schemes built on it (`trs-slerp`, `alexa-local`, `screw`), `None` for the
+    /// others. A renderer that mirrors `trs-slerp` can take these instead of
+    /// decomposing the keys again.
+    pub fn key_trs(&self) -> Option<&[Trs]> {
+        (!self.trs.is_empty()).then_some(self.trs.as_slice())
     }
 
     /// Time of the first key.
@@ -331,5 +343,46 @@ impl CameraPath {
             .iter()
             .map(|k| k.time)
             .filter(move |&t| t > a && t < b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec3;
+
+    #[test]
+    fn key_trs_is_decompose_of_the_key_matrices() {
+        let keys = vec![
+            Key::look_at(0.0, DVec3::new(1.0, 1.0, 8.0), DVec3::ZERO, DVec3::Y, 40.0),
+            Key {
+                time: 1.0,
+                pose: Pose::Matrix(DMat4::from_scale_rotation_translation(
+                    DVec3::new(1.0, 1.5, 0.5),
+                    glam::DQuat::from_rotation_y(0.7),
+                    DVec3::new(-2.0, 0.5, 6.0),
+                )),
+                fov_deg: 35.0,
+            },
+        ];
+        for scheme in Scheme::ALL {
+            let path = CameraPath::new(scheme, keys.clone()).unwrap();
+            let built_on_trs = matches!(
+                scheme,
+                Scheme::TrsSlerp | Scheme::AlexaLocal | Scheme::Screw
+            );
+            match path.key_trs() {
+                Some(trs) => {
+                    assert!(built_on_trs, "{scheme}");
+                    let want: Vec<Trs> = path
+                        .key_matrices()
+                        .iter()
+                        .map(|m| decompose(m).unwrap())
+                        .collect();
+                    assert_eq!(trs, want.as_slice(), "{scheme}");
+                }
+                None => assert!(!built_on_trs, "{scheme}"),
+            }
+        }
     }
 }
