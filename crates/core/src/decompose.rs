@@ -8,10 +8,10 @@
 
 use glam::{DMat3, DMat4, DQuat, DVec3};
 
-use crate::linalg::{affine, frobenius3, is_affine, linear};
+use crate::error::PathError;
+use crate::linalg::{frobenius3, is_affine};
 use crate::slerp::canonical;
 use crate::tolerance::{POLAR_CONVERGENCE, POLAR_MAX_ITERATIONS, POLAR_RESIDUAL, SINGULAR_REL_DET};
-use crate::PathError;
 
 /// An affine transform as translation · rotation · stretch: M = [R·S, T; 0 1].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,8 +28,8 @@ pub struct Trs {
 impl Trs {
     /// The matrix [R·S, T; 0 1].
     pub fn to_matrix(&self) -> DMat4 {
-        affine(
-            &(DMat3::from_quat(self.rotation) * self.stretch),
+        DMat4::from_mat3_translation(
+            DMat3::from_quat(self.rotation) * self.stretch,
             self.translation,
         )
     }
@@ -131,7 +131,7 @@ pub fn decompose(m: &DMat4) -> Result<Trs, PathError> {
             row: m.row(3).to_array(),
         });
     }
-    let m3 = linear(m);
+    let m3 = DMat3::from_mat4(*m);
     let r = polar_rotation(&m3)?;
     let s = r.transpose() * m3;
     let s = (s + s.transpose()) * 0.5;
@@ -165,7 +165,7 @@ mod tests {
         let r = DMat3::from_axis_angle(DVec3::new(1.0, 2.0, 2.0).normalize(), 1.2);
         let s = DMat3::from_diagonal(DVec3::new(0.5, 2.0, 3.0));
         let t = DVec3::new(1.0, -2.0, 3.0);
-        let trs = decompose(&affine(&(r * s), t)).unwrap();
+        let trs = decompose(&DMat4::from_mat3_translation(r * s, t)).unwrap();
         assert_eq!(trs.translation, t);
         assert!(close3(&DMat3::from_quat(trs.rotation), &r, 1e-14));
         assert!(close3(&trs.stretch, &s, 1e-14));
@@ -179,7 +179,7 @@ mod tests {
             DVec3::new(0.0, 0.3, 1.0),
         );
         let m = DMat3::from_rotation_z(0.4) * sh;
-        let trs = decompose(&affine(&m, DVec3::ZERO)).unwrap();
+        let trs = decompose(&DMat4::from_mat3_translation(m, DVec3::ZERO)).unwrap();
         let r = DMat3::from_quat(trs.rotation);
         assert!(close3(&(r.transpose() * r), &DMat3::IDENTITY, 1e-14));
         assert!((r.determinant() - 1.0).abs() < 1e-14);
@@ -196,16 +196,16 @@ mod tests {
 
     #[test]
     fn refuses_reflection_singular_projective() {
-        let mirror = affine(
-            &DMat3::from_diagonal(DVec3::new(1.0, -1.0, 1.0)),
+        let mirror = DMat4::from_mat3_translation(
+            DMat3::from_diagonal(DVec3::new(1.0, -1.0, 1.0)),
             DVec3::ZERO,
         );
         assert!(matches!(
             decompose(&mirror),
             Err(PathError::Reflection { .. })
         ));
-        let flat = affine(
-            &DMat3::from_diagonal(DVec3::new(1.0, 0.0, 1.0)),
+        let flat = DMat4::from_mat3_translation(
+            DMat3::from_diagonal(DVec3::new(1.0, 0.0, 1.0)),
             DVec3::ZERO,
         );
         assert!(matches!(decompose(&flat), Err(PathError::Singular { .. })));

@@ -2,7 +2,7 @@
 
 use glam::{DMat3, DMat4, DVec3, DVec4};
 
-use crate::PathError;
+use crate::error::PathError;
 
 /// Matrix 1-norm of a 4×4 (largest column absolute sum).
 pub fn norm1(m: &DMat4) -> f64 {
@@ -45,11 +45,6 @@ pub fn is_affine(m: &DMat4) -> bool {
     m.row(3) == DVec4::W
 }
 
-/// True when every element is finite.
-pub fn is_finite4(m: &DMat4) -> bool {
-    m.is_finite()
-}
-
 /// The norm that decides scaling in exp / log: the 1-norm of the 3×3 block for an
 /// affine-shaped matrix (bottom row (0,0,0,0) or (0,0,0,1)), else the full 1-norm.
 ///
@@ -64,21 +59,6 @@ pub fn scaling_norm(m: &DMat4) -> f64 {
     } else {
         norm1(m)
     }
-}
-
-/// The 3×3 linear part of an affine matrix.
-pub fn linear(m: &DMat4) -> DMat3 {
-    DMat3::from_mat4(*m)
-}
-
-/// An affine 4×4 from a 3×3 linear part and a translation.
-pub fn affine(l: &DMat3, t: DVec3) -> DMat4 {
-    DMat4::from_cols(
-        l.x_axis.extend(0.0),
-        l.y_axis.extend(0.0),
-        l.z_axis.extend(0.0),
-        t.extend(1.0),
-    )
 }
 
 /// Largest eigenvalue of a symmetric 3×3 (closed form, Smith 1961 / Kopp 2008).

@@ -2,8 +2,8 @@
 
 use glam::{DMat4, DVec3, DVec4};
 
+use crate::error::PathError;
 use crate::tolerance::{EYE_LOOK_MIN_REL, UP_VIEW_MIN_SIN};
-use crate::PathError;
 
 /// A camera pose given as eye, look (a point on the view axis) and up.
 #[derive(Clone, Copy, Debug, PartialEq)]

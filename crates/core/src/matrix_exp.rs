@@ -6,8 +6,8 @@
 
 use glam::DMat4;
 
-use crate::linalg::{is_finite4, scaling_norm};
-use crate::PathError;
+use crate::error::PathError;
+use crate::linalg::scaling_norm;
 
 /// Padé [13/13] coefficients b₀ … b₁₃ (Higham 2005, Table 2.3 / eq. 2.4).
 const B13: [f64; 14] = [
@@ -73,13 +73,13 @@ pub fn exp_unchecked(a: &DMat4) -> DMat4 {
 /// # Errors
 /// [`PathError::NonFinite`] when A is not finite or exp(A) overflows.
 pub fn exp(a: &DMat4) -> Result<DMat4, PathError> {
-    if !is_finite4(a) {
+    if !a.is_finite() {
         return Err(PathError::NonFinite {
             what: "matrix exponent",
         });
     }
     let r = exp_unchecked(a);
-    if !is_finite4(&r) {
+    if !r.is_finite() {
         return Err(PathError::NonFinite {
             what: "matrix exponential (overflow)",
         });

@@ -8,13 +8,13 @@
 //! log(I + X) ≈ Σⱼ wⱼ X (I + xⱼ X)⁻¹ with the Gauss–Legendre nodes xⱼ and weights wⱼ
 //! on [0, 1] (Higham 2001, eq. 4.3).
 
-use glam::DMat4;
+use glam::{DMat3, DMat4};
 
-use crate::linalg::{check_principal, is_affine, is_finite4, linear, norm1, scaling_norm};
+use crate::error::PathError;
+use crate::linalg::{check_principal, is_affine, norm1, scaling_norm};
 use crate::matrix_exp::exp_unchecked;
 use crate::matrix_sqrt::sqrt;
 use crate::tolerance::{LOG_MAX_SQRTS, LOG_PADE_RADIUS, LOG_RESIDUAL};
-use crate::PathError;
 
 /// Number of Gauss–Legendre nodes of the Padé log ([m/m] with m = 8).
 const PADE_M: usize = 8;
@@ -72,7 +72,7 @@ fn pade_log1p(x: &DMat4) -> DMat4 {
 /// [`PathError::NotConverged`] / [`PathError::Residual`] when an iteration or the
 /// residual check fails. Never a NaN.
 pub fn log(a: &DMat4) -> Result<DMat4, PathError> {
-    if !is_finite4(a) {
+    if !a.is_finite() {
         return Err(PathError::NonFinite {
             what: "logarithm argument",
         });
@@ -82,7 +82,7 @@ pub fn log(a: &DMat4) -> Result<DMat4, PathError> {
     }
     let affine = is_affine(a);
     if affine {
-        check_principal(&linear(a))?;
+        check_principal(&DMat3::from_mat4(*a))?;
     }
     let id = DMat4::IDENTITY;
     let mut x = *a;
@@ -104,7 +104,7 @@ pub fn log(a: &DMat4) -> Result<DMat4, PathError> {
         l.z_axis.w = 0.0;
         l.w_axis.w = 0.0;
     }
-    if !is_finite4(&l) {
+    if !l.is_finite() {
         return Err(PathError::NonFinite {
             what: "matrix logarithm",
         });
@@ -123,7 +123,7 @@ pub fn log(a: &DMat4) -> Result<DMat4, PathError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::linalg::{affine, frobenius};
+    use crate::linalg::frobenius;
     use crate::matrix_exp::exp;
     use crate::test_support::arb_affine;
     use glam::{DMat3, DVec3, DVec4};
@@ -188,7 +188,10 @@ mod tests {
     #[test]
     fn log_of_far_translation() {
         for &d in &[1e5, 1e7] {
-            let m = affine(&DMat3::from_rotation_y(0.3), DVec3::new(d, -d, 0.5 * d));
+            let m = DMat4::from_mat3_translation(
+                DMat3::from_rotation_y(0.3),
+                DVec3::new(d, -d, 0.5 * d),
+            );
             let l = log(&m).unwrap();
             let back = exp(&l).unwrap();
             assert!(frobenius(&(back - m)) <= 1e-12 * frobenius(&m), "d={d}");

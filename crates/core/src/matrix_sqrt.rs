@@ -6,11 +6,11 @@
 //! Mₖ₊₁ = ½(I + (μ²Mₖ + μ⁻²Mₖ⁻¹)/2), Yₖ₊₁ = ½ μ Yₖ (I + μ⁻²Mₖ⁻¹), M₀ = Y₀ = A,
 //! μₖ = |det Mₖ|^(−1/(2n)); Yₖ → A^½, Mₖ → I.
 
-use glam::DMat4;
+use glam::{DMat3, DMat4};
 
-use crate::linalg::{check_principal, is_affine, is_finite4, linear, norm1};
+use crate::error::PathError;
+use crate::linalg::{check_principal, is_affine, norm1};
 use crate::tolerance::{SQRT_CONVERGENCE, SQRT_MAX_ITERATIONS, SQRT_RESIDUAL};
-use crate::PathError;
 
 /// The principal square root A^½ (the one whose eigenvalues have positive real part).
 ///
@@ -25,7 +25,7 @@ use crate::PathError;
 /// rotation of 180°) or an iterate turns singular; [`PathError::NotConverged`] and
 /// [`PathError::Residual`] when the iteration fails its tests. Never a NaN.
 pub fn sqrt(a: &DMat4) -> Result<DMat4, PathError> {
-    if !is_finite4(a) {
+    if !a.is_finite() {
         return Err(PathError::NonFinite {
             what: "square-root argument",
         });
@@ -34,7 +34,7 @@ pub fn sqrt(a: &DMat4) -> Result<DMat4, PathError> {
         return Ok(DMat4::IDENTITY);
     }
     if is_affine(a) {
-        check_principal(&linear(a))?;
+        check_principal(&DMat3::from_mat4(*a))?;
     }
     let id = DMat4::IDENTITY;
     let mut m = *a;
@@ -58,7 +58,7 @@ pub fn sqrt(a: &DMat4) -> Result<DMat4, PathError> {
         let mu2 = mu * mu;
         let y_next = y * (id + minv * (1.0 / mu2)) * (0.5 * mu);
         let m_next = (id + (m * mu2 + minv * (1.0 / mu2)) * 0.5) * 0.5;
-        if !is_finite4(&y_next) || !is_finite4(&m_next) {
+        if !y_next.is_finite() || !m_next.is_finite() {
             return Err(PathError::NoPrincipalLog {
                 reason: "Denman–Beavers iterate overflowed".into(),
             });

@@ -6,11 +6,11 @@
 //! y = 1 − 2py/H. Images larger than [`GRID_MAX`] corners a side are measured on a
 //! lattice of [`GRID_MAX`] corners a side that keeps the four image corners and edges.
 
-use glam::{DMat4, DVec3};
+use glam::{DMat3, DMat4, DVec3};
 
 use crate::decompose::decompose;
 use crate::error::PathError;
-use crate::linalg::{frobenius3, linear};
+use crate::linalg::frobenius3;
 use crate::path::{CameraPath, CameraSample};
 use crate::pixel_error::{camera_direction, ErrorBound};
 use crate::slerp::angle_between as quat_angle;
@@ -35,13 +35,20 @@ pub fn camera_ray(fov_deg: f64, width: u32, height: u32, px: f64, py: f64) -> DV
 
 /// The world-space direction of the ray through pixel corner (px, py).
 pub fn world_ray(c: &CameraSample, width: u32, height: u32, px: f64, py: f64) -> DVec3 {
-    linear(&c.world_from_camera) * camera_ray(c.fov_deg, width, height, px, py)
+    DMat3::from_mat4(c.world_from_camera) * camera_ray(c.fov_deg, width, height, px, py)
 }
 
-/// Angle between two vectors, atan2(|u × v|, u·v) (accurate at 0 and π); π when either
+/// Angle between two vectors, atan2(|u × v|, u·v), accurate at 0 and π, with no check:
+/// NaN when either is not finite, 0 when either is zero (for loops over rays
+/// known finite); [`angle_between`] is the checked form.
+pub fn angle_atan2(u: DVec3, v: DVec3) -> f64 {
+    u.cross(v).length().atan2(u.dot(v))
+}
+
+/// Angle between two vectors, [`angle_atan2`] (accurate at 0 and π); π when either
 /// is zero or not finite.
 pub fn angle_between(u: DVec3, v: DVec3) -> f64 {
-    let a = u.cross(v).length().atan2(u.dot(v));
+    let a = angle_atan2(u, v);
     if u.length_squared() > 0.0 && v.length_squared() > 0.0 && a.is_finite() {
         a
     } else {
@@ -143,7 +150,7 @@ pub struct Rigidity {
 
 /// ‖RᵀR − I‖_F and det R of the 3×3 part.
 pub fn rigidity(m: &DMat4) -> Rigidity {
-    let r = linear(m);
+    let r = DMat3::from_mat4(*m);
     Rigidity {
         orthogonality: frobenius3(&(r.transpose() * r - glam::DMat3::IDENTITY)),
         det: r.determinant(),

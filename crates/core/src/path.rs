@@ -1,12 +1,14 @@
 //! Camera paths: keys at increasing times and a scheme that interpolates between them.
 
-use glam::{DMat4, DVec3};
+use glam::{DMat3, DMat4, DVec3};
 
 use crate::decompose::{check_linear, decompose, Trs};
-use crate::linalg::{is_affine, linear};
+use crate::error::PathError;
+use crate::linalg::is_affine;
+use crate::lookat::LookAt;
 use crate::matrix_log::log;
+use crate::scheme::Scheme;
 use crate::scheme::{Alexa, AlexaLocal, LookAtLerp, MatrixLerp, Screw, TrsSlerp};
-use crate::{LookAt, PathError, Scheme};
 
 /// A key's pose: LookAt form or a camera-to-world matrix.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -125,7 +127,7 @@ fn key_matrix(k: &Key, scheme: Scheme) -> Result<DMat4, PathError> {
             m
         }
     };
-    check_linear(&linear(&m), scheme.is_rotation_based())?;
+    check_linear(&DMat3::from_mat4(m), scheme.is_rotation_based())?;
     Ok(m)
 }
 

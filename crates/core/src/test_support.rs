@@ -3,8 +3,6 @@
 use glam::{DMat3, DMat4, DVec3};
 use proptest::prelude::*;
 
-use crate::linalg::affine;
-
 /// Random affine matrices R·S + t (rotations up to 2.8 rad, symmetric stretch with shear,
 /// det S > 0.1) that have a real principal log and square root: no eigenvalue of the
 /// 3×3 part on (−∞, 0].
@@ -26,8 +24,8 @@ pub fn arb_affine() -> impl Strategy<Value = DMat4> {
             if s.determinant() <= 0.1 {
                 return None;
             }
-            let m = affine(
-                &(DMat3::from_axis_angle(axis, ang) * s),
+            let m = DMat4::from_mat3_translation(
+                DMat3::from_axis_angle(axis, ang) * s,
                 DVec3::from_array(t),
             );
             crate::linalg::check_principal(&DMat3::from_mat4(m))

@@ -7,9 +7,9 @@
 
 use glam::{DMat4, DVec4};
 
+use crate::error::PathError;
 use crate::matrix_exp::exp_unchecked;
 use crate::matrix_log::log;
-use crate::PathError;
 
 /// Alexa's linear combination of two keys' principal logarithms.
 ///

@@ -8,9 +8,9 @@ use glam::DMat4;
 
 use super::alexa::set_affine_row;
 use super::trs_slerp::TrsSlerp;
+use crate::error::PathError;
 use crate::matrix_exp::exp_unchecked;
 use crate::matrix_log::log;
-use crate::PathError;
 
 /// Alexa's formula in the frame of C = trs-slerp(A, B, ½).
 ///

@@ -7,7 +7,8 @@
 
 use glam::DMat4;
 
-use crate::{LookAt, PathError};
+use crate::error::PathError;
+use crate::lookat::LookAt;
 
 /// Samples of s at which a segment is checked for a degenerate LookAt before the
 /// minimum is refined by golden-section search.

@@ -9,8 +9,7 @@ use glam::{DMat3, DMat4};
 
 use crate::decompose::{decompose, Trs};
 use crate::dual_quat::{DualQuat, Twist};
-use crate::linalg::affine;
-use crate::PathError;
+use crate::error::PathError;
 
 /// Screw interpolation of the rigid parts (R, T) of two keys, M = [R·S, T; 0 1].
 ///
@@ -63,8 +62,8 @@ impl Screw {
                 v: self.twist.v * s,
             });
         let stretch = self.stretch_a * (1.0 - s) + self.stretch_b * s;
-        affine(
-            &(DMat3::from_quat(q.real.normalize()) * stretch),
+        DMat4::from_mat3_translation(
+            DMat3::from_quat(q.real.normalize()) * stretch,
             q.translation(),
         )
     }

@@ -8,7 +8,10 @@ use glam::{DMat3, DMat4, DVec3, DVec4};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 
-use crate::{CameraPath, Key, LookAt, PathError, Pose, Scheme};
+use crate::error::PathError;
+use crate::lookat::LookAt;
+use crate::path::{CameraPath, Key, Pose};
+use crate::scheme::Scheme;
 
 /// Rodrigues' formula R = I + sin θ·K + (1 − cos θ)·K², K = \[n\]×, written independently.
 fn rodrigues(n: DVec3, theta: f64) -> DMat3 {
@@ -19,15 +22,6 @@ fn rodrigues(n: DVec3, theta: f64) -> DMat3 {
         DVec3::new(n.y, -n.x, 0.0),
     );
     DMat3::IDENTITY + k * theta.sin() + k * k * (1.0 - theta.cos())
-}
-
-fn affine(l: DMat3, t: DVec3) -> DMat4 {
-    DMat4::from_cols(
-        l.x_axis.extend(0.0),
-        l.y_axis.extend(0.0),
-        l.z_axis.extend(0.0),
-        t.extend(1.0),
-    )
 }
 
 fn lin(m: &DMat4) -> DMat3 {
@@ -86,7 +80,8 @@ fn arb_rigid() -> impl Strategy<Value = DMat4> {
     )
         .prop_filter_map("axis", |(ax, ang, t)| {
             let n = DVec3::from_array(ax);
-            (n.length() > 0.1).then(|| affine(rodrigues(n, ang), DVec3::from_array(t)))
+            (n.length() > 0.1)
+                .then(|| DMat4::from_mat3_translation(rodrigues(n, ang), DVec3::from_array(t)))
         })
 }
 
@@ -103,7 +98,7 @@ fn arb_affine() -> impl Strategy<Value = DMat4> {
                 DVec3::new(sh[0], sc[1], sh[2]),
                 DVec3::new(sh[1], sh[2], sc[2]),
             );
-            affine(lin(&m) * s, m.w_axis.truncate())
+            DMat4::from_mat3_translation(lin(&m) * s, m.w_axis.truncate())
         })
 }
 
@@ -175,9 +170,9 @@ macro_rules! every_scheme {
 
             #[test]
             fn affine_keys_endpoints_exact() {
-                let a = affine(DMat3::from_diagonal(DVec3::new(1.0, 2.0, 0.5)), DVec3::new(1.0, 0.0, 0.0));
+                let a = DMat4::from_mat3_translation(DMat3::from_diagonal(DVec3::new(1.0, 2.0, 0.5)), DVec3::new(1.0, 0.0, 0.0));
                 let sh = DMat3::from_cols(DVec3::X, DVec3::new(0.5, 1.0, 0.0), DVec3::Z);
-                let b = affine(rodrigues(DVec3::Y, 0.8) * sh, DVec3::new(0.0, 2.0, 0.0));
+                let b = DMat4::from_mat3_translation(rodrigues(DVec3::Y, 0.8) * sh, DVec3::new(0.0, 2.0, 0.0));
                 let path = CameraPath::new(SCHEME, vec![mkey(0.0, a), mkey(1.0, b)]).unwrap();
                 if SCHEME != Scheme::LookAtLerp {
                     assert_eq!(path.world_from_camera(0.0), a);
@@ -202,8 +197,8 @@ macro_rules! every_scheme {
 
             #[test]
             fn t_at_and_beyond_the_ends() {
-                let a = affine(rodrigues(DVec3::Y, 0.3), DVec3::new(0.0, 0.0, 5.0));
-                let b = affine(rodrigues(DVec3::X, -0.4), DVec3::new(2.0, 0.0, 5.0));
+                let a = DMat4::from_mat3_translation(rodrigues(DVec3::Y, 0.3), DVec3::new(0.0, 0.0, 5.0));
+                let b = DMat4::from_mat3_translation(rodrigues(DVec3::X, -0.4), DVec3::new(2.0, 0.0, 5.0));
                 let path = CameraPath::new(SCHEME, keys_for(SCHEME, &[a, b])).unwrap();
                 let (first, last) = (path.world_from_camera(0.0), path.world_from_camera(1.0));
                 for t in [-1.0, -1e300, f64::NEG_INFINITY, f64::NAN] {
@@ -219,8 +214,8 @@ macro_rules! every_scheme {
 
             #[test]
             fn keys_one_ulp_apart() {
-                let a = affine(rodrigues(DVec3::Y, 0.3), DVec3::new(0.0, 0.0, 5.0));
-                let b = affine(rodrigues(DVec3::Y, 0.5), DVec3::new(1.0, 0.0, 5.0));
+                let a = DMat4::from_mat3_translation(rodrigues(DVec3::Y, 0.3), DVec3::new(0.0, 0.0, 5.0));
+                let b = DMat4::from_mat3_translation(rodrigues(DVec3::Y, 0.5), DVec3::new(1.0, 0.0, 5.0));
                 let t0 = 0.25f64;
                 let t1 = f64::from_bits(t0.to_bits() + 1);
                 let mut keys = keys_for(SCHEME, &[a, b]);
@@ -238,8 +233,8 @@ macro_rules! every_scheme {
 
             #[test]
             fn keys_out_of_order_or_at_one_time() {
-                let a = affine(DMat3::IDENTITY, DVec3::new(0.0, 0.0, 5.0));
-                let b = affine(rodrigues(DVec3::Y, 0.5), DVec3::new(1.0, 0.0, 5.0));
+                let a = DMat4::from_mat3_translation(DMat3::IDENTITY, DVec3::new(0.0, 0.0, 5.0));
+                let b = DMat4::from_mat3_translation(rodrigues(DVec3::Y, 0.5), DVec3::new(1.0, 0.0, 5.0));
                 for times in [[0.0, 1.0, 1.0], [0.0, 2.0, 1.0]] {
                     let mut keys = keys_for(SCHEME, &[a, b, a]);
                     for (k, t) in keys.iter_mut().zip(times) {
@@ -253,7 +248,7 @@ macro_rules! every_scheme {
 
             #[test]
             fn bad_key_values_are_named() {
-                let a = affine(DMat3::IDENTITY, DVec3::new(0.0, 0.0, 5.0));
+                let a = DMat4::from_mat3_translation(DMat3::IDENTITY, DVec3::new(0.0, 0.0, 5.0));
                 assert_eq!(CameraPath::new(SCHEME, vec![]).unwrap_err(), PathError::NoKeys);
                 let mut k = mkey(0.0, a);
                 k.fov_deg = 180.0;
@@ -268,7 +263,7 @@ macro_rules! every_scheme {
                 proj.z_axis.w = -1.0;
                 let e = CameraPath::new(SCHEME, vec![mkey(0.0, proj)]).unwrap_err();
                 assert!(matches!(e.problem(), PathError::NotAffine { .. }));
-                let flat = affine(DMat3::from_diagonal(DVec3::new(1.0, 1.0, 0.0)), DVec3::ZERO);
+                let flat = DMat4::from_mat3_translation(DMat3::from_diagonal(DVec3::new(1.0, 1.0, 0.0)), DVec3::ZERO);
                 let e = CameraPath::new(SCHEME, vec![mkey(0.0, a), mkey(1.0, flat)]).unwrap_err();
                 assert_eq!(e.key(), Some(1));
                 assert!(matches!(e.problem(), PathError::Singular { .. }), "{e}");
@@ -298,8 +293,8 @@ macro_rules! every_scheme {
             fn far_from_the_origin() {
                 for d in [1e5, 1e7] {
                     let eye = DVec3::new(d, 0.3 * d, -0.7 * d);
-                    let a = affine(rodrigues(DVec3::Y, 0.2), eye);
-                    let b = affine(rodrigues(DVec3::Y, 0.2 + 10f64.to_radians()), eye + DVec3::new(1.0, 0.0, 0.0));
+                    let a = DMat4::from_mat3_translation(rodrigues(DVec3::Y, 0.2), eye);
+                    let b = DMat4::from_mat3_translation(rodrigues(DVec3::Y, 0.2 + 10f64.to_radians()), eye + DVec3::new(1.0, 0.0, 0.0));
                     let path = CameraPath::new(SCHEME, keys_for(SCHEME, &[a, b])).unwrap();
                     assert!(all_finite(&path));
                     for s in [0.25, 0.5, 0.75] {
@@ -358,8 +353,8 @@ macro_rules! rigid_scheme {
                     let n = DVec3::from_array(n);
                     prop_assume!(n.length() > 0.1);
                     let tb = (ta + dt).clamp(-3.0, 3.0);
-                    let a = affine(rodrigues(n, ta), DVec3::from_array(pa));
-                    let b = affine(rodrigues(n, tb), DVec3::from_array(pb));
+                    let a = DMat4::from_mat3_translation(rodrigues(n, ta), DVec3::from_array(pa));
+                    let b = DMat4::from_mat3_translation(rodrigues(n, tb), DVec3::from_array(pb));
                     let path = CameraPath::new(SCHEME, vec![mkey(0.0, a), mkey(1.0, b)]).unwrap();
                     let got = lin(&path.world_from_camera(s));
                     let want = rodrigues(n, ta + s * (tb - ta));
@@ -409,8 +404,8 @@ macro_rules! rigid_scheme {
             #[test]
             fn turn_of_179_9_degrees() {
                 let th = 179.9f64.to_radians();
-                let a = affine(DMat3::IDENTITY, DVec3::ZERO);
-                let b = affine(rodrigues(DVec3::Y, th), DVec3::ZERO);
+                let a = DMat4::from_mat3_translation(DMat3::IDENTITY, DVec3::ZERO);
+                let b = DMat4::from_mat3_translation(rodrigues(DVec3::Y, th), DVec3::ZERO);
                 let path = CameraPath::new(SCHEME, vec![mkey(0.0, a), mkey(1.0, b)]).unwrap();
                 for s in [0.1, 0.5, 0.9] {
                     let got = lin(&path.world_from_camera(s));
@@ -421,8 +416,8 @@ macro_rules! rigid_scheme {
 
             #[test]
             fn rotations_of_1e_6_rad() {
-                let a = affine(DMat3::IDENTITY, DVec3::new(0.0, 0.0, 3.0));
-                let b = affine(rodrigues(DVec3::X, 1e-6), DVec3::new(0.0, 0.0, 3.0));
+                let a = DMat4::from_mat3_translation(DMat3::IDENTITY, DVec3::new(0.0, 0.0, 3.0));
+                let b = DMat4::from_mat3_translation(rodrigues(DVec3::X, 1e-6), DVec3::new(0.0, 0.0, 3.0));
                 let path = CameraPath::new(SCHEME, vec![mkey(0.0, a), mkey(1.0, b)]).unwrap();
                 let r = lin(&path.world_from_camera(0.5));
                 // The rotation angle from the skew part, sin θ = (R₂₁ − R₁₂)/2 about x.
@@ -434,7 +429,7 @@ macro_rules! rigid_scheme {
             #[test]
             fn spin_of_360_degrees_in_four_keys() {
                 let third = 2.0 * std::f64::consts::PI / 3.0;
-                let keys: Vec<Key> = (0..4).map(|i| mkey(i as f64, affine(rodrigues(DVec3::Z, third * i as f64), DVec3::ZERO))).collect();
+                let keys: Vec<Key> = (0..4).map(|i| mkey(i as f64, DMat4::from_mat3_translation(rodrigues(DVec3::Z, third * i as f64), DVec3::ZERO))).collect();
                 let path = CameraPath::new(SCHEME, keys).unwrap();
                 for i in 0..=30 {
                     let t = i as f64 / 10.0;
@@ -451,8 +446,8 @@ macro_rules! rigid_scheme {
 
             #[test]
             fn reflection_is_refused() {
-                let a = affine(DMat3::IDENTITY, DVec3::ZERO);
-                let mirror = affine(DMat3::from_diagonal(DVec3::new(-1.0, 1.0, 1.0)), DVec3::ZERO);
+                let a = DMat4::from_mat3_translation(DMat3::IDENTITY, DVec3::ZERO);
+                let mirror = DMat4::from_mat3_translation(DMat3::from_diagonal(DVec3::new(-1.0, 1.0, 1.0)), DVec3::ZERO);
                 let e = CameraPath::new(SCHEME, vec![mkey(0.0, a), mkey(1.0, mirror)]).unwrap_err();
                 assert_eq!(e.key(), Some(1));
                 assert!(matches!(e.problem(), PathError::Reflection { .. }), "{e}");
@@ -512,8 +507,8 @@ fn lab_roll_matrix_lerp_shrinks_trs_slerp_keeps_rigid() {
 
 #[test]
 fn matrix_lerp_and_lookat_lerp_accept_reflections() {
-    let a = affine(DMat3::IDENTITY, DVec3::ZERO);
-    let mirror = affine(
+    let a = DMat4::from_mat3_translation(DMat3::IDENTITY, DVec3::ZERO);
+    let mirror = DMat4::from_mat3_translation(
         DMat3::from_diagonal(DVec3::new(-1.0, 1.0, 1.0)),
         DVec3::ZERO,
     );
@@ -532,8 +527,8 @@ fn nonuniform_scale_with_rotation() {
         DMat3::from_diagonal(DVec3::new(3.0, 1.0, 1.0)),
     );
     let n = DVec3::new(1.0, 1.0, 0.0);
-    let a = affine(rodrigues(n, 0.2) * sa, DVec3::ZERO);
-    let b = affine(rodrigues(n, 1.4) * sb, DVec3::ZERO);
+    let a = DMat4::from_mat3_translation(rodrigues(n, 0.2) * sa, DVec3::ZERO);
+    let b = DMat4::from_mat3_translation(rodrigues(n, 1.4) * sb, DVec3::ZERO);
     for scheme in [Scheme::TrsSlerp, Scheme::Screw] {
         let p = CameraPath::new(scheme, vec![mkey(0.0, a), mkey(1.0, b)]).unwrap();
         for s in [0.3, 0.5, 0.8] {
@@ -563,8 +558,8 @@ fn shear_keys() {
         DVec3::new(0.9, 1.0, 0.0),
         DVec3::new(0.0, -0.4, 1.0),
     );
-    let a = affine(sh, DVec3::ZERO);
-    let b = affine(
+    let a = DMat4::from_mat3_translation(sh, DVec3::ZERO);
+    let b = DMat4::from_mat3_translation(
         rodrigues(DVec3::Z, 1.0) * sh.transpose(),
         DVec3::new(1.0, 2.0, 3.0),
     );
@@ -618,7 +613,7 @@ fn alexa_local_takes_a_camera_looking_down_plus_z() {
 
 #[test]
 fn fov_is_lerped_in_s() {
-    let a = affine(DMat3::IDENTITY, DVec3::ZERO);
+    let a = DMat4::from_mat3_translation(DMat3::IDENTITY, DVec3::ZERO);
     let mut k0 = mkey(0.0, a);
     k0.fov_deg = 30.0;
     let mut k1 = mkey(2.0, a);

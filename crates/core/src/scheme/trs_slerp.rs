@@ -7,9 +7,8 @@
 use glam::{DMat3, DMat4};
 
 use crate::decompose::{decompose, Trs};
-use crate::linalg::affine;
+use crate::error::PathError;
 use crate::slerp::slerp;
-use crate::PathError;
 
 /// Translation–rotation–stretch interpolation of the polar decompositions of two keys.
 ///
@@ -56,6 +55,6 @@ impl TrsSlerp {
     /// [R(s)·S(s), T(s); 0 1].
     pub fn eval(&self, s: f64) -> DMat4 {
         let t = self.eval_trs(s);
-        affine(&(DMat3::from_quat(t.rotation) * t.stretch), t.translation)
+        DMat4::from_mat3_translation(DMat3::from_quat(t.rotation) * t.stretch, t.translation)
     }
 }

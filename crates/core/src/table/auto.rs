@@ -1,9 +1,10 @@
 //! Choosing the table size: the smallest table that meets an error budget, found by a
 //! scan and an interpolation search on the bound's scaling law.
 
+use glam::DMat3;
+
 use super::{CameraTable, ErrorBudget, Lookup, TABLE_AUTO_MAX};
 use crate::error::PathError;
-use crate::linalg::linear;
 use crate::path::CameraPath;
 use crate::pixel_error::ErrorBound;
 
@@ -248,10 +249,10 @@ fn static_within(path: &CameraPath, open: f64, close: f64) -> bool {
 fn linear_exact(path: &CameraPath, open: f64, close: f64) -> bool {
     let (a, b) = key_range(path, open, close);
     let first = path.sample(path.keys()[a].time);
-    let l0 = linear(&first.world_from_camera);
+    let l0 = DMat3::from_mat4(first.world_from_camera);
     let same = (a..=b).all(|i| {
         let s = path.sample(path.keys()[i].time);
-        linear(&s.world_from_camera) == l0 && s.fov_deg == first.fov_deg
+        DMat3::from_mat4(s.world_from_camera) == l0 && s.fov_deg == first.fov_deg
     });
     if !same {
         return false;
@@ -272,7 +273,7 @@ mod tests {
     use super::*;
     use crate::path::Key;
     use crate::pixel_error::pixel_angle_at_centre;
-    use crate::Scheme;
+    use crate::scheme::Scheme;
     use glam::DVec3;
 
     #[test]

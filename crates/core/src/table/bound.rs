@@ -39,7 +39,7 @@
 use glam::{DMat3, DVec3};
 
 use super::{lerp_sample, CameraTable, Lookup};
-use crate::linalg::{frobenius3, linear, spectral_norm3, sym_max_eigenvalue};
+use crate::linalg::{frobenius3, spectral_norm3, sym_max_eigenvalue};
 use crate::path::{CameraPath, CameraSample};
 use crate::pixel_error::{camera_direction, pixel_angle_at_centre, ErrorBound};
 use crate::tolerance::BOUND_CURVATURE_SAFETY;
@@ -52,7 +52,8 @@ const PIECE_SAMPLES_NEAREST: usize = 3;
 
 /// E = M_q·M_p⁻¹ − I of the module docs.
 fn orientation_error(q: &CameraSample, p: &CameraSample) -> DMat3 {
-    linear(&q.world_from_camera) * linear(&p.world_from_camera).inverse() - DMat3::IDENTITY
+    DMat3::from_mat4(q.world_from_camera) * DMat3::from_mat4(p.world_from_camera).inverse()
+        - DMat3::IDENTITY
 }
 
 /// sup over the exact camera's image cone of |P⊥(E·ŵ)| (the part of E·ŵ that turns ŵ),
@@ -76,7 +77,7 @@ fn cone_error(e: &DMat3, p: &CameraSample, aspect: f64) -> f64 {
     }
     let axis = omega / w;
     let t = (p.fov_deg.to_radians() / 2.0).tan();
-    let m = linear(&p.world_from_camera);
+    let m = DMat3::from_mat4(p.world_from_camera);
     let mut sign = 0.0f64;
     let mut sigma: f64 = 0.0;
     for (sx, sy) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
@@ -101,7 +102,7 @@ fn fov_error(q: &CameraSample, p: &CameraSample, rho: f64) -> f64 {
     if tq == tp {
         return 0.0;
     }
-    let m = linear(&q.world_from_camera);
+    let m = DMat3::from_mat4(q.world_from_camera);
     let kappa = spectral_norm3(&m) * spectral_norm3(&m.inverse());
     let kappa = if kappa.is_finite() {
         kappa
@@ -405,8 +406,8 @@ mod tests {
     use super::super::test_support::{measured_angle, sample_angle, test_paths};
     use super::*;
     use crate::path::Key;
+    use crate::scheme::Scheme;
     use crate::table::ErrorBudget;
-    use crate::Scheme;
 
     #[test]
     fn the_stated_bound_holds_under_dense_evaluation() {

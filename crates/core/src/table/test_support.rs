@@ -4,7 +4,7 @@ use glam::DVec3;
 
 use super::{CameraTable, Lookup};
 use crate::path::{CameraPath, CameraSample, Key};
-use crate::Scheme;
+use crate::scheme::Scheme;
 
 /// Paths of every scheme with rotation, translation and fov change.
 pub(super) fn test_paths() -> Vec<CameraPath> {
