@@ -12,7 +12,7 @@ use crate::decompose::decompose;
 use crate::error::PathError;
 use crate::linalg::frobenius3;
 use crate::path::{CameraPath, CameraSample};
-use crate::pixel_error::{camera_direction, ErrorBound};
+use crate::pixel_error::{camera_direction, ErrorBound, ARCSEC_PER_RAD};
 use crate::slerp::angle_between as quat_angle;
 
 /// Most pixel corners measured along one image axis.
@@ -105,6 +105,90 @@ pub fn max_ray_angle_over(
         worst.max_error_px = worst.max_error_px.max(e.max_error_px);
     }
     worst
+}
+
+/// A fast ray-angle metric: a `side` × `side` grid of image points that includes the
+/// four corners, the edge midpoints (for odd `side`) and the centre, as the benchmark
+/// measures the error (its 7×7 grid sets the README's figures).
+///
+/// The error of a rotation or a fov change is largest on the image's border or at its
+/// centre, so the grid finds [`max_ray_angle`]'s maximum over every pixel corner to
+/// within a few percent (never above it: its points are pixel corners too) at a
+/// fraction of the cost.
+///
+/// The arithmetic is the benchmark's, bit for bit: x = 2i/(side−1) − 1,
+/// y = 1 − 2j/(side−1); the camera-space ray (x·tan(fov/2)·aspect, y·tan(fov/2), −1)
+/// (tan(fov/2) before aspect, unlike [`camera_ray`]), normalised, turned by the 3×3 part
+/// of world_from_camera and normalised again; the angle by [`angle_atan2`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct RayGrid {
+    height: u32,
+    aspect: f64,
+    /// (x, y) ∈ [−1, 1]², +y up, row by row from the top.
+    ndc: Vec<[f64; 2]>,
+}
+
+impl RayGrid {
+    /// The grid of `side` × `side` points (at least 2) of a `width` × `height` image.
+    pub fn new(width: u32, height: u32, side: usize) -> RayGrid {
+        let side = side.max(2);
+        let mut ndc = Vec::with_capacity(side * side);
+        for j in 0..side {
+            for i in 0..side {
+                let x = 2.0 * i as f64 / (side - 1) as f64 - 1.0;
+                let y = 1.0 - 2.0 * j as f64 / (side - 1) as f64;
+                ndc.push([x, y]);
+            }
+        }
+        RayGrid {
+            height,
+            aspect: f64::from(width) / f64::from(height),
+            ndc,
+        }
+    }
+
+    /// The grid's points, (x, y) ∈ [−1, 1]² with +y up, row by row from the top.
+    pub fn points(&self) -> &[[f64; 2]] {
+        &self.ndc
+    }
+
+    /// World-space unit direction of the ray through grid point `p` of a camera whose
+    /// 3×3 part is `m3`, with tan(fov/2) = `tan_half`.
+    fn world_direction(&self, m3: &DMat3, tan_half: f64, p: &[f64; 2]) -> DVec3 {
+        let d = DVec3::new(p[0] * tan_half * self.aspect, p[1] * tan_half, -1.0).normalize();
+        (*m3 * d).normalize()
+    }
+
+    /// The largest angle, radians, between the rays of `camera` and `reference` through
+    /// the same grid point (NaN angles, from a singular camera, are skipped, as the
+    /// benchmark's fold does).
+    pub fn max_angle_rad(&self, camera: &CameraSample, reference: &CameraSample) -> f64 {
+        let (ma, mb) = (
+            DMat3::from_mat4(camera.world_from_camera),
+            DMat3::from_mat4(reference.world_from_camera),
+        );
+        let ta = (0.5 * camera.fov_deg.to_radians()).tan();
+        let tb = (0.5 * reference.fov_deg.to_radians()).tan();
+        self.ndc
+            .iter()
+            .map(|p| {
+                angle_atan2(
+                    self.world_direction(&ma, ta, p),
+                    self.world_direction(&mb, tb, p),
+                )
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// [`RayGrid::max_angle_rad`] in arcseconds (× [`ARCSEC_PER_RAD`]) and in pixels of
+    /// `reference`'s central pixel ([`pixel_angle_at_centre`]).
+    pub fn max_angle(&self, camera: &CameraSample, reference: &CameraSample) -> ErrorBound {
+        let a = self.max_angle_rad(camera, reference);
+        ErrorBound {
+            max_angle_arcsec: a * ARCSEC_PER_RAD,
+            max_error_px: a / pixel_angle_at_centre(reference.fov_deg, self.height),
+        }
+    }
 }
 
 /// Screen-space displacement, pixels: the point at camera-space depth `depth` on
@@ -295,6 +379,87 @@ mod tests {
         assert!(angular_speed(&ll, 0.0, 1.0, 64).unwrap().nonuniformity > 0.05);
         let m = DMat4::from_mat3(DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0)));
         assert_eq!(rigidity(&m).det, -1.0);
+    }
+
+    /// The benchmark's arithmetic as it is written there (buffers of camera-space and
+    /// world-space directions), to hold [`RayGrid`] to it bit for bit.
+    fn bench_max_angle(w: u32, h: u32, side: usize, a: &CameraSample, b: &CameraSample) -> f64 {
+        let aspect = f64::from(w) / f64::from(h);
+        let mut ndc = Vec::new();
+        for j in 0..side {
+            for i in 0..side {
+                let x = 2.0 * i as f64 / (side - 1) as f64 - 1.0;
+                let y = 1.0 - 2.0 * j as f64 / (side - 1) as f64;
+                ndc.push([x, y]);
+            }
+        }
+        let dirs = |c: &CameraSample| -> Vec<DVec3> {
+            let tan_half = (0.5 * c.fov_deg.to_radians()).tan();
+            let cam: Vec<DVec3> = ndc
+                .iter()
+                .map(|p| DVec3::new(p[0] * tan_half * aspect, p[1] * tan_half, -1.0).normalize())
+                .collect();
+            let m3 = DMat3::from_mat4(c.world_from_camera);
+            cam.iter().map(|d| (m3 * *d).normalize()).collect()
+        };
+        let (da, db) = (dirs(a), dirs(b));
+        da.iter()
+            .zip(&db)
+            .map(|(x, y)| x.cross(*y).length().atan2(x.dot(*y)))
+            .fold(0.0, f64::max)
+    }
+
+    /// [`RayGrid`] against the full corner metric: the benchmark's numbers bit for bit;
+    /// never above [`max_ray_angle`] where the grid's points are pixel corners of the
+    /// lattice (120×96: every 20 and 16 pixels), and within 3% of it on rolls, pans and
+    /// fov changes, there and at 640×480.
+    #[test]
+    fn ray_grid_is_the_benchmark_metric_and_close_to_the_full_one() {
+        let eye = DVec3::new(1.0, 1.0, 8.0);
+        let paths = [
+            // A roll (largest at the corners), a pan, an orbit with a fov change.
+            vec![
+                Key::look_at(0.0, eye, DVec3::ZERO, DVec3::Y, 40.0),
+                Key::look_at(1.0, eye, DVec3::ZERO, DVec3::X, 40.0),
+            ],
+            vec![
+                Key::look_at(0.0, eye, DVec3::ZERO, DVec3::Y, 40.0),
+                Key::look_at(1.0, eye, DVec3::new(6.0, 0.0, 0.0), DVec3::Y, 40.0),
+            ],
+            vec![
+                Key::look_at(0.0, DVec3::new(8.0, 1.0, 0.0), DVec3::ZERO, DVec3::Y, 50.0),
+                Key::look_at(1.0, DVec3::new(0.0, 2.0, 8.0), DVec3::ZERO, DVec3::Y, 30.0),
+            ],
+        ];
+        for (w, h) in [(120, 96), (640, 480)] {
+            let grid = RayGrid::new(w, h, 7);
+            assert_eq!(grid.points().len(), 49);
+            let on_lattice = (w, h) == (120, 96);
+            for keys in &paths {
+                for scheme in [Scheme::TrsSlerp, Scheme::MatrixLerp, Scheme::LookAtLerp] {
+                    let path = CameraPath::new(scheme, keys.clone()).unwrap();
+                    let table = crate::table::CameraTable::uniform(&path, 0.0, 1.0, 5);
+                    for i in 0..20 {
+                        let t = (i as f64 + 0.37) / 20.0;
+                        let (a, b) = (table.linear(t), path.sample(t));
+                        let ours = grid.max_angle_rad(&a, &b);
+                        assert_eq!(ours.to_bits(), bench_max_angle(w, h, 7, &a, &b).to_bits());
+                        let e = grid.max_angle(&a, &b);
+                        assert_eq!(e.max_angle_arcsec, ours * ARCSEC_PER_RAD);
+                        let full = max_ray_angle(&a, &b, w, h).max_angle_arcsec / ARCSEC_PER_RAD;
+                        let above = if on_lattice { 1e-9 } else { 0.03 };
+                        assert!(
+                            ours <= full * (1.0 + above) + 1e-15,
+                            "{w}x{h} {scheme} t={t}: {ours} > {full}"
+                        );
+                        assert!(
+                            ours >= full * 0.97 - 1e-13,
+                            "{w}x{h} {scheme} t={t}: grid {ours} vs lattice {full}"
+                        );
+                    }
+                }
+            }
+        }
     }
 
     #[test]
