@@ -98,7 +98,12 @@ pub struct SceneDesc {
     pub sky: DVec3,
 }
 
+mod camera;
+mod check;
+mod error;
 mod file;
+mod raw;
+mod world;
 pub use file::{
     load_camera, load_scene, parse_camera, parse_scene, SceneError, MAX_IMAGE_SIDE, MAX_SPP,
 };
