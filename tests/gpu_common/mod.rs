@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 
 use glam::{DMat4, DVec3};
 use shutter_core::scene::{AreaLight, CameraDesc, Sun, TableSize};
-use shutter_core::{CameraPath, Key, LookAt, Lookup, Pose, Scheme, Shutter, TimeWarp};
+use shutter_core::{CameraPath, Key, Lookup, Scheme, Shutter};
 use shutter_render::{
     FrameCamera, Gpu, GpuRenderer, Image, ImageSettings, Lighting, Material, RenderJob, Scene,
 };
@@ -138,25 +138,15 @@ fn tobj_free_load(path: &std::path::Path) -> (Vec<[DVec3; 3]>, ()) {
 
 /// A LookAt key.
 pub fn key(time: f64, eye: DVec3, look: DVec3, up: DVec3, fov_deg: f64) -> Key {
-    Key {
-        time,
-        pose: Pose::LookAt(LookAt { eye, look, up }),
-        fov_deg,
-    }
+    Key::look_at(time, eye, look, up, fov_deg)
 }
 
-/// A camera over [0, 1] with a linear shutter.
+/// A camera over [0, 1] with a linear shutter and a budget of 0.25 px.
 pub fn camera_desc(scheme: Scheme, keys: Vec<Key>, lookup: Lookup, table: TableSize) -> CameraDesc {
+    let path = CameraPath::new(scheme, keys).expect("valid keys");
     CameraDesc {
-        path: CameraPath::new(scheme, keys).expect("valid keys"),
-        shutter: Shutter {
-            open: 0.0,
-            close: 1.0,
-            warp: TimeWarp::Linear,
-        },
-        table,
-        lookup,
         max_error_px: 0.25,
+        ..CameraDesc::new(path, Shutter::UNIT, table, lookup)
     }
 }
 

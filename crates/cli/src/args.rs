@@ -5,7 +5,8 @@ use std::path::PathBuf;
 
 use clap::builder::{PossibleValue, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
-use shutter_core::scene::{TableSize, MAX_IMAGE_SIDE, MAX_TABLE_ENTRIES};
+use shutter_core::scene::{TableSize, MAX_IMAGE_SIDE};
+use shutter_core::table::TABLE_FIXED_MAX;
 use shutter_core::{Lookup, Scheme};
 
 /// Shutter: camera motion blur done right, fast, and measured.
@@ -94,14 +95,14 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
     }
 }
 
-/// `--table auto` or a number of entries in 1..=MAX_TABLE_ENTRIES.
+/// `--table auto` or a number of entries in 1..=TABLE_FIXED_MAX.
 fn parse_table(t: &str) -> Result<TableSize, String> {
     match t {
         "auto" => Ok(TableSize::Auto),
         n => match n.parse::<usize>() {
-            Ok(n) if (1..=MAX_TABLE_ENTRIES).contains(&n) => Ok(TableSize::Fixed(n)),
+            Ok(n) if (1..=TABLE_FIXED_MAX).contains(&n) => Ok(TableSize::Fixed(n)),
             _ => Err(format!(
-                "--table `{t}`: expected `auto` or a number of entries in 1..={MAX_TABLE_ENTRIES}"
+                "--table `{t}`: expected `auto` or a number of entries in 1..={TABLE_FIXED_MAX}"
             )),
         },
     }

@@ -28,8 +28,8 @@
 //! let (table, bound) = CameraTable::auto(&path, 0.0, 1.0, Lookup::Linear, budget)?;
 //! assert!(bound.max_error_px <= 0.25);
 //! // What a renderer uploads: one f32 camera-to-world matrix per entry.
-//! let upload: Vec<[f32; 16]> = table.entries.iter().map(|e| e.world_from_camera.as_mat4().to_cols_array()).collect();
-//! assert_eq!(upload.len(), table.entries.len());
+//! let upload: Vec<[f32; 16]> = table.entries().iter().map(|e| e.world_from_camera.as_mat4().to_cols_array()).collect();
+//! assert_eq!(upload.len(), table.len());
 //! // And what a ray at time 0.3 sees.
 //! let m = table.linear(0.3).world_from_camera;
 //! assert!((m.w_axis.truncate() - DVec3::new(1.0, 1.0, 8.0)).length() < 1e-12);
@@ -51,6 +51,7 @@ pub mod matrix_log;
 pub mod matrix_sqrt;
 pub mod metrics;
 pub mod path;
+pub mod pixel_error;
 pub mod scene;
 pub mod scheme;
 pub mod slerp;
@@ -64,6 +65,7 @@ pub use decompose::Trs;
 pub use error::PathError;
 pub use lookat::LookAt;
 pub use path::{CameraPath, CameraSample, Key, Pose};
+pub use pixel_error::ErrorBound;
 pub use scheme::Scheme;
-pub use table::{CameraTable, ErrorBound, ErrorBudget, Lookup};
+pub use table::{CameraTable, ErrorBudget, Lookup};
 pub use warp::{Shutter, TimeWarp};

@@ -1,12 +1,14 @@
 //! Camera paths: keys at increasing times and a scheme that interpolates between them.
 
-use glam::DMat4;
+use glam::{DMat3, DMat4, DVec3};
 
 use crate::decompose::{check_linear, decompose, Trs};
-use crate::linalg::{is_affine, linear};
+use crate::error::PathError;
+use crate::linalg::is_affine;
+use crate::lookat::LookAt;
 use crate::matrix_log::log;
+use crate::scheme::Scheme;
 use crate::scheme::{Alexa, AlexaLocal, LookAtLerp, MatrixLerp, Screw, TrsSlerp};
-use crate::{LookAt, PathError, Scheme};
 
 /// A key's pose: LookAt form or a camera-to-world matrix.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -26,6 +28,19 @@ pub struct Key {
     pub pose: Pose,
     /// Vertical field of view, degrees, in (0, 180).
     pub fov_deg: f64,
+}
+
+impl Key {
+    /// A LookAt key: the camera at `eye` looking at `look` with `up` roughly up
+    /// ([`LookAt`]), vertical fov `fov_deg` degrees, at key time `time`. Nothing is
+    /// checked here; [`CameraPath::new`] validates the key.
+    pub fn look_at(time: f64, eye: DVec3, look: DVec3, up: DVec3, fov_deg: f64) -> Key {
+        Key {
+            time,
+            pose: Pose::LookAt(LookAt { eye, look, up }),
+            fov_deg,
+        }
+    }
 }
 
 /// The camera at one time: its camera-to-world matrix and vertical fov.
@@ -83,6 +98,8 @@ pub struct CameraPath {
     /// What the path returns at each key time.
     at_keys: Vec<DMat4>,
     lookats: Vec<LookAt>,
+    /// decompose(key matrix) of each key, for the schemes built on it; else empty.
+    trs: Vec<Trs>,
     segments: Vec<Segment>,
 }
 
@@ -110,7 +127,7 @@ fn key_matrix(k: &Key, scheme: Scheme) -> Result<DMat4, PathError> {
             m
         }
     };
-    check_linear(&linear(&m), scheme.is_rotation_based())?;
+    check_linear(&DMat3::from_mat4(m), scheme.is_rotation_based())?;
     Ok(m)
 }
 
@@ -219,6 +236,7 @@ impl CameraPath {
             matrices,
             at_keys,
             lookats,
+            trs,
             segments,
         })
     }
@@ -245,6 +263,15 @@ impl CameraPath {
     /// must lerp these, not the LookAt forms of [`CameraPath::key_matrices`].
     pub fn key_lookats(&self) -> &[LookAt] {
         &self.lookats
+    }
+
+    /// The polar decomposition T·R·S of each key's matrix ([`decompose`] of
+    /// [`CameraPath::key_matrices`], bit for bit), as the path computed it: `Some` for
+    /// the schemes built on it (`trs-slerp`, `alexa-local`, `screw`), `None` for the
+    /// others. A renderer that mirrors `trs-slerp` can take these instead of
+    /// decomposing the keys again.
+    pub fn key_trs(&self) -> Option<&[Trs]> {
+        (!self.trs.is_empty()).then_some(self.trs.as_slice())
     }
 
     /// Time of the first key.
@@ -318,5 +345,46 @@ impl CameraPath {
             .iter()
             .map(|k| k.time)
             .filter(move |&t| t > a && t < b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec3;
+
+    #[test]
+    fn key_trs_is_decompose_of_the_key_matrices() {
+        let keys = vec![
+            Key::look_at(0.0, DVec3::new(1.0, 1.0, 8.0), DVec3::ZERO, DVec3::Y, 40.0),
+            Key {
+                time: 1.0,
+                pose: Pose::Matrix(DMat4::from_scale_rotation_translation(
+                    DVec3::new(1.0, 1.5, 0.5),
+                    glam::DQuat::from_rotation_y(0.7),
+                    DVec3::new(-2.0, 0.5, 6.0),
+                )),
+                fov_deg: 35.0,
+            },
+        ];
+        for scheme in Scheme::ALL {
+            let path = CameraPath::new(scheme, keys.clone()).unwrap();
+            let built_on_trs = matches!(
+                scheme,
+                Scheme::TrsSlerp | Scheme::AlexaLocal | Scheme::Screw
+            );
+            match path.key_trs() {
+                Some(trs) => {
+                    assert!(built_on_trs, "{scheme}");
+                    let want: Vec<Trs> = path
+                        .key_matrices()
+                        .iter()
+                        .map(|m| decompose(m).unwrap())
+                        .collect();
+                    assert_eq!(trs, want.as_slice(), "{scheme}");
+                }
+                None => assert!(!built_on_trs, "{scheme}"),
+            }
+        }
     }
 }

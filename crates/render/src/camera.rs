@@ -2,7 +2,7 @@
 //! for one image size, checked against what the shader can evaluate.
 
 use glam::DVec3;
-use shutter_core::decompose::{decompose, Trs};
+use shutter_core::decompose::Trs;
 use shutter_core::scene::{CameraDesc, FrameTable};
 use shutter_core::{CameraPath, CameraTable, Lookup, Scheme, Shutter};
 
@@ -41,13 +41,10 @@ impl FrameCamera {
                 scheme: path.scheme(),
             });
         }
-        let trs_keys = if matches!(table, FrameTable::Exact) && path.scheme() == Scheme::TrsSlerp {
-            path.key_matrices()
-                .iter()
-                .map(decompose)
-                .collect::<Result<Vec<_>, _>>()?
-        } else {
-            Vec::new()
+        // The exact trs-slerp evaluation reads the decompositions the path already made.
+        let trs_keys = match (&table, path.scheme(), path.key_trs()) {
+            (FrameTable::Exact, Scheme::TrsSlerp, Some(trs)) => trs.to_vec(),
+            _ => Vec::new(),
         };
         Ok(FrameCamera {
             origin: camera.render_origin(),
@@ -70,7 +67,7 @@ impl FrameCamera {
 
     /// Number of table entries (0 for the exact evaluation).
     pub fn table_len(&self) -> usize {
-        self.table().map_or(0, |t| t.entries.len())
+        self.table().map_or(0, CameraTable::len)
     }
 
     /// The table's bound on the ray error, pixels, when known (`TableSize::Auto`, static).

@@ -31,7 +31,10 @@ fn constant(m: &Module, name: &str) -> Literal {
         .constants
         .iter()
         .find_map(|(_, c)| (c.name.as_deref() == Some(name)).then_some(c.init));
-    literal(m, init.unwrap_or_else(|| panic!("the shaders have no `const {name}`")))
+    literal(
+        m,
+        init.unwrap_or_else(|| panic!("the shaders have no `const {name}`")),
+    )
 }
 
 /// The default of WGSL `override name`.
@@ -41,7 +44,10 @@ fn override_default(m: &Module, name: &str) -> Literal {
         .iter()
         .find_map(|(_, o)| (o.name.as_deref() == Some(name)).then_some(o.init));
     let init = init.unwrap_or_else(|| panic!("the shaders have no `override {name}`"));
-    literal(m, init.unwrap_or_else(|| panic!("`override {name}` has no default")))
+    literal(
+        m,
+        init.unwrap_or_else(|| panic!("`override {name}` has no default")),
+    )
 }
 
 #[test]

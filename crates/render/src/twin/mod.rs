@@ -130,7 +130,7 @@ impl CameraTwin {
         let (entries, keys) = match camera.table() {
             Some(table) => (
                 table
-                    .entries
+                    .entries()
                     .iter()
                     .map(|e| CameraEntry {
                         world_from_camera: relative(&e.world_from_camera, render_origin),
