@@ -332,3 +332,57 @@ pub fn render_cpu_pixel(
         job.scene().original_index(primitive),
     ))
 }
+
+#[cfg(test)]
+mod tests {
+    use std::sync::mpsc;
+    use std::time::Duration;
+
+    use glam::DVec3;
+    use shutter_core::scene::{CameraDesc, ImageSettings, TableSize};
+    use shutter_core::{CameraPath, Key, Lookup, Scheme, Shutter};
+
+    use super::*;
+    use crate::camera::FrameCamera;
+    use crate::scene::{Lighting, Material};
+
+    /// A bug inside a row (here: a scene whose materials were lost after validation)
+    /// fails the render with the worker's panic; it does not leave the caller waiting.
+    #[test]
+    fn a_panicking_row_fails_the_render_instead_of_hanging() {
+        let (tx, rx) = mpsc::channel();
+        std::thread::spawn(move || {
+            let tri = [[
+                DVec3::new(-1.0, -1.0, -3.0),
+                DVec3::new(1.0, -1.0, -3.0),
+                DVec3::new(0.0, 1.0, -3.0),
+            ]];
+            let m = [Material {
+                albedo: DVec3::ONE,
+                emission: DVec3::ZERO,
+            }];
+            let mut scene =
+                Scene::from_triangles(&tri, &[0], &m, &Lighting::default(), DVec3::ZERO).unwrap();
+            scene.materials.clear();
+            let key = Key::look_at(0.0, DVec3::ZERO, -DVec3::Z, DVec3::Y, 60.0);
+            let path = CameraPath::new(Scheme::TrsSlerp, vec![key]).unwrap();
+            let desc = CameraDesc::new(path, Shutter::UNIT, TableSize::Auto, Lookup::Linear);
+            let camera = FrameCamera::new(&desc, 8, 8).unwrap();
+            let settings = ImageSettings {
+                width: 8,
+                height: 8,
+                spp: 1,
+                seed: 0,
+            };
+            let job = RenderJob::new(&scene, &camera, &settings).unwrap();
+            let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                render_cpu(&job, &mut |_, _| {})
+            }));
+            let _ = tx.send(outcome.is_err());
+        });
+        let panicked = rx
+            .recv_timeout(Duration::from_secs(60))
+            .expect("render_cpu hung after a worker panicked");
+        assert!(panicked, "the lost materials should have panicked");
+    }
+}
