@@ -26,7 +26,7 @@ pub enum Command {
     /// Show the Vulkan adapter, driver and limits that wgpu sees.
     Info,
     /// Measure speed against error: writes CSV, Markdown and SVG plots into a folder.
-    Bench(crate::bench::BenchArgs),
+    Bench(BenchArgs),
 }
 
 /// Options shared by `render` and `compare`.
@@ -92,4 +92,24 @@ pub struct PathArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `shutter bench`.
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// Folder for the CSV, Markdown and SVG outputs (created if missing). Default:
+    /// `docs/bench` (the figures the README quotes), or `target/bench-quick` with
+    /// `--quick`, so a smoke run never overwrites them.
+    #[arg(short, long)]
+    pub out: Option<PathBuf>,
+    /// A smoke run (well under a minute): few paths, small tables, tiny frames. Its
+    /// figures are not for quoting.
+    #[arg(long)]
+    pub quick: bool,
+    /// Measure the CPU half only (no Vulkan adapter needed).
+    #[arg(long)]
+    pub skip_gpu: bool,
+    /// The assets folder (scenes and meshes).
+    #[arg(long, default_value = "assets")]
+    pub assets: PathBuf,
 }

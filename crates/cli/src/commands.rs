@@ -13,7 +13,7 @@ use shutter_render::{
     Scene,
 };
 
-use crate::args::{Cli, Command, CompareArgs, Overrides, PathArgs, RenderArgs};
+use crate::args::{BenchArgs, Cli, Command, CompareArgs, Overrides, PathArgs, RenderArgs};
 use crate::{bad, grid};
 
 /// Run one command.
@@ -23,8 +23,18 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Compare(a) => compare(a),
         Command::Path(a) => path(a),
         Command::Info => info(),
-        Command::Bench(a) => crate::bench::run(a),
+        Command::Bench(a) => bench(a),
     }
+}
+
+/// `shutter bench`: the flags as the benchmark's options; the work is in `shutter-bench`.
+fn bench(a: BenchArgs) -> Result<()> {
+    shutter_bench::run(shutter_bench::Options {
+        out: a.out.unwrap_or_else(|| shutter_bench::default_out(a.quick)),
+        quick: a.quick,
+        skip_gpu: a.skip_gpu,
+        assets: a.assets,
+    })
 }
 
 /// True for renderer errors caused by the user's input (exit code 2).

@@ -4,7 +4,6 @@
 //! scheme cannot take), 1 anything else. One message on stderr, never a panic.
 
 mod args;
-mod bench;
 mod commands;
 mod font;
 mod grid;

@@ -1,4 +1,4 @@
-//! `shutter bench`: speed against error (issue 5).
+//! Shutter's benchmark, run by `shutter bench`: speed against error (issue 5).
 //!
 //! One command measures, on this machine and in this run, for every way of giving the
 //! GPU its camera, what it costs and how wrong it is, and how the renderer's cost grows
@@ -35,30 +35,34 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use clap::Args;
 use shutter_render::RenderSettings;
 
 use accuracy::SweepConfig;
 use metric::ImageGrid;
 
-/// `shutter bench`.
-#[derive(Args, Debug)]
-pub struct BenchArgs {
-    /// Folder for the CSV, Markdown and SVG outputs (created if missing). Default:
-    /// `docs/bench` (the figures the README quotes), or `target/bench-quick` with
-    /// `--quick`, so a smoke run never overwrites them.
-    #[arg(short, long)]
-    pub out: Option<PathBuf>,
+/// What one run of the benchmark does (the flags of `shutter bench`).
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Folder for the CSV, Markdown and SVG outputs (created if missing); see
+    /// [`default_out`].
+    pub out: PathBuf,
     /// A smoke run (well under a minute): few paths, small tables, tiny frames. Its
     /// figures are not for quoting.
-    #[arg(long)]
     pub quick: bool,
     /// Measure the CPU half only (no Vulkan adapter needed).
-    #[arg(long)]
     pub skip_gpu: bool,
     /// The assets folder (scenes and meshes).
-    #[arg(long, default_value = "assets")]
     pub assets: PathBuf,
+}
+
+/// The output folder when none is given: `docs/bench` (the figures the README quotes),
+/// or `target/bench-quick` for a quick run, so a smoke run never overwrites them.
+pub fn default_out(quick: bool) -> PathBuf {
+    PathBuf::from(if quick {
+        "target/bench-quick"
+    } else {
+        "docs/bench"
+    })
 }
 
 /// Everything one run measures, sized for a full or a quick run.
@@ -370,7 +374,7 @@ fn flat<T>(r: Result<T>) -> Result<T, String> {
 /// When the output folder cannot be written, when `--skip-gpu` is absent and no GPU
 /// adapter opens, or when a GPU section fails (after the report, which names the failure,
 /// is written).
-pub fn run(args: BenchArgs) -> Result<()> {
+pub fn run(args: Options) -> Result<()> {
     let start = Instant::now();
     let started = report::utc_now();
     let config = if args.quick {
@@ -378,13 +382,7 @@ pub fn run(args: BenchArgs) -> Result<()> {
     } else {
         Config::full()
     };
-    let out = args.out.clone().unwrap_or_else(|| {
-        PathBuf::from(if args.quick {
-            "target/bench-quick"
-        } else {
-            "docs/bench"
-        })
-    });
+    let out = args.out.clone();
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut sections = Vec::new();

@@ -117,7 +117,7 @@ impl RayComparer {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bench::paths;
+    use crate::paths;
     use shutter_core::metrics::max_ray_angle;
     use shutter_core::{CameraPath, CameraTable, Scheme};
 

@@ -223,7 +223,7 @@ impl F32Exact {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bench::paths;
+    use crate::paths;
     use shutter_core::CameraTable;
 
     fn close(a: &DMat4, b: &DMat4, tol: f64) -> bool {
