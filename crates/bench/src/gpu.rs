@@ -23,6 +23,8 @@ use shutter_render::{
 
 use super::mesh;
 use super::paths::BenchPath;
+use super::stats::{Quartiles, Stat};
+use crate::cpu_time;
 
 /// Bytes of one triangle and one CWBVH node on the GPU.
 const TRIANGLE_BYTES: u64 = 48;
@@ -94,7 +96,7 @@ impl GpuBench {
         settings: &RenderSettings,
         mode: u32,
     ) -> Result<(Frame, Image)> {
-        let cpu = process_cpu_seconds();
+        let cpu = cpu_time::process();
         let start = Instant::now();
         let image = self.renderer.render_prepared(
             &self.gpu.device,
@@ -107,8 +109,8 @@ impl GpuBench {
             &mut |_, _| {},
         )?;
         let wall_ms = start.elapsed().as_secs_f64() * 1e3;
-        let cpu_ms = match (cpu, process_cpu_seconds()) {
-            (Some(a), Some(b)) => Some((b - a) * 1e3),
+        let cpu_ms = match (cpu, cpu_time::process()) {
+            (Some(a), Some(b)) => Some(b.saturating_sub(a).as_secs_f64() * 1e3),
             _ => None,
         };
         Ok((Frame { wall_ms, cpu_ms }, image))
@@ -126,40 +128,11 @@ pub struct Frame {
     pub cpu_ms: Option<f64>,
 }
 
-/// CPU time this process (every thread) has used, seconds.
-fn process_cpu_seconds() -> Option<f64> {
-    #[cfg(unix)]
-    {
-        let mut ts = libc::timespec {
-            tv_sec: 0,
-            tv_nsec: 0,
-        };
-        // SAFETY: clock_gettime writes one timespec through a pointer to a live local.
-        let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
-        (rc == 0).then_some(ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
-    }
-    #[cfg(not(unix))]
-    {
-        None
-    }
-}
-
 /// Statistics of the frames' wall times and (where known) CPU times.
 fn frame_stats(frames: &[Frame]) -> (Stat, Option<Stat>) {
     let wall: Vec<f64> = frames.iter().map(|f| f.wall_ms).collect();
     let cpu: Option<Vec<f64>> = frames.iter().map(|f| f.cpu_ms).collect();
     (Stat::of(&wall), cpu.map(|c| Stat::of(&c)))
-}
-
-/// Median of a sample (sorted copy).
-pub fn median(v: &[f64]) -> f64 {
-    let mut s = v.to_vec();
-    s.sort_by(f64::total_cmp);
-    if s.is_empty() {
-        f64::NAN
-    } else {
-        s[s.len() / 2]
-    }
 }
 
 /// The camera of a benchmark path under `scheme`, for a `width` × `height` frame.
@@ -196,72 +169,6 @@ pub fn subject_scene(assets: &Path) -> Result<(SceneDesc, Scene)> {
 
 // ---------------------------------------------------------------------------------
 // The camera lookup's share of frame time.
-
-/// Fastest, median and slowest of repeated timings.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Stat {
-    /// Fastest: the estimate least disturbed by other work on the machine.
-    pub min: f64,
-    /// Median.
-    pub median: f64,
-    /// Slowest.
-    pub max: f64,
-}
-
-impl Stat {
-    /// The statistics of a sample (NaN for an empty one).
-    pub fn of(v: &[f64]) -> Stat {
-        Stat {
-            min: v.iter().copied().fold(f64::INFINITY, f64::min),
-            median: median(v),
-            max: v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-        }
-    }
-}
-
-/// First quartile, median and third quartile.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Quartiles {
-    /// 25th percentile.
-    pub q25: f64,
-    /// Median.
-    pub median: f64,
-    /// 75th percentile.
-    pub q75: f64,
-}
-
-impl Quartiles {
-    /// Quartiles of a sample (nearest rank; NaN for an empty one).
-    pub fn of(v: &[f64]) -> Quartiles {
-        let mut s = v.to_vec();
-        s.sort_by(f64::total_cmp);
-        let at = |q: f64| {
-            if s.is_empty() {
-                f64::NAN
-            } else {
-                s[((s.len() - 1) as f64 * q).round() as usize]
-            }
-        };
-        Quartiles {
-            q25: at(0.25),
-            median: at(0.5),
-            q75: at(0.75),
-        }
-    }
-
-    /// Quartiles of the per-round ratios a[i] / b[i]: two modes timed in the same
-    /// round saw the same state of the machine, so their ratio cancels what drifts
-    /// slower than a round.
-    pub fn paired(a: &[f64], b: &[f64]) -> Quartiles {
-        let r: Vec<f64> = a.iter().zip(b).map(|(x, y)| x / y).collect();
-        Quartiles::of(&r)
-    }
-
-    /// Half the interquartile range relative to the median.
-    pub fn spread(&self) -> f64 {
-        0.5 * (self.q75 - self.q25) / self.median
-    }
-}
 
 /// One camera mode of the lookup-cost measurement.
 #[derive(Clone, Debug)]

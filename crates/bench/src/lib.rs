@@ -19,6 +19,7 @@
 //!    pixels and samples, with BVH build time against triangles.
 
 mod accuracy;
+mod cpu_time;
 mod fit;
 mod gpu;
 mod mesh;
@@ -29,6 +30,7 @@ mod plot;
 mod report;
 mod schemes;
 mod shader_f32;
+mod stats;
 mod timing;
 
 use std::path::PathBuf;
@@ -307,46 +309,14 @@ pub struct Section {
     pub others_cpu: Option<f64>,
 }
 
-/// CPU time of the whole machine (busy, total) and of this process, in clock ticks,
-/// from /proc (Linux only).
-fn cpu_ticks() -> Option<(u64, u64, u64)> {
-    let stat = std::fs::read_to_string("/proc/stat").ok()?;
-    let fields: Vec<u64> = stat
-        .lines()
-        .next()?
-        .split_whitespace()
-        .skip(1)
-        .take(8) // user … steal; guest time is already counted in user
-        .filter_map(|f| f.parse().ok())
-        .collect();
-    let total: u64 = fields.iter().sum();
-    // idle and iowait are not busy.
-    let busy = total - fields.get(3).copied().unwrap_or(0) - fields.get(4).copied().unwrap_or(0);
-    let own = std::fs::read_to_string("/proc/self/stat").ok()?;
-    // Fields after the command name (which may hold spaces) start at state.
-    let after = own.rsplit_once(')')?.1;
-    let f: Vec<i64> = after
-        .split_whitespace()
-        .skip(1)
-        .map(|x| x.parse().unwrap_or(0))
-        .collect();
-    // utime and stime are fields 14 and 15 of the line: after `state` (skipped), the
-    // 11th and 12th.
-    let own_ticks = u64::try_from(f.get(10)? + f.get(11)?).ok()?;
-    Some((busy, total, own_ticks))
-}
-
 fn section<T>(sections: &mut Vec<Section>, name: &str, f: impl FnOnce() -> T) -> T {
     eprintln!("bench: {name} …");
-    let before = cpu_ticks();
+    let before = cpu_time::Snapshot::now();
     let start = Instant::now();
     let v = f();
     let seconds = start.elapsed().as_secs_f64();
-    let others_cpu = match (before, cpu_ticks()) {
-        (Some(a), Some(b)) if b.1 > a.1 => {
-            let others = (b.0 - a.0).saturating_sub(b.2 - a.2);
-            Some(others as f64 / (b.1 - a.1) as f64)
-        }
+    let others_cpu = match (before, cpu_time::Snapshot::now()) {
+        (Some(a), Some(b)) => a.others_share(&b),
         _ => None,
     };
     eprintln!(

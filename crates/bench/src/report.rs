@@ -257,7 +257,7 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
             })
             .map(|c| c.timing.min_ns)
             .collect();
-        (!v.is_empty()).then(|| super::gpu::median(&v))
+        (!v.is_empty()).then(|| super::stats::median(&v))
     };
     {
         let header: Vec<String> = [
@@ -678,7 +678,7 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
                 ratios.len(),
                 sig(ratios.iter().copied().fold(f64::INFINITY, f64::min)),
                 sig(ratios.iter().copied().fold(0.0, f64::max)),
-                sig(super::gpu::median(&ratios)),
+                sig(super::stats::median(&ratios)),
                 if over.is_empty() {
                     "No auto table exceeded its budget when measured.".to_string()
                 } else {
@@ -858,7 +858,7 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
             } else {
                 format!(
                     "{} ({}–{})",
-                    sig(super::gpu::median(&v)),
+                    sig(super::stats::median(&v)),
                     sig(v.iter().copied().fold(f64::INFINITY, f64::min)),
                     sig(v.iter().copied().fold(0.0, f64::max))
                 )
@@ -1284,7 +1284,7 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
                     x.skipped.clone().unwrap_or_default(),
                 ]);
                 let with_median =
-                    |m: &super::gpu::Stat| format!("{} ({})", sig(m.min), sig(m.median));
+                    |m: &super::stats::Stat| format!("{} ({})", sig(m.min), sig(m.median));
                 let mib =
                     (x.triangles as f64 * 48.0 + x.nodes as f64 * 80.0) / f64::from(1u32 << 20);
                 let mut row = vec![
@@ -1580,7 +1580,7 @@ pub fn write(r: &Results, dir: &Path) -> Result<Vec<String>> {
 /// the timing noise cannot explain it).
 fn growth(
     title: &str,
-    points: &[(f64, super::gpu::Stat)],
+    points: &[(f64, super::stats::Stat)],
     expected: (f64, f64),
     what: &str,
 ) -> String {
@@ -1752,7 +1752,7 @@ fn plots(
         if let (Some(e), false) = (exact_worst(r, s, g), ns.is_empty()) {
             series.push(Series {
                 name: format!("exact f32 {s} (own reference)"),
-                points: vec![(super::gpu::median(&ns), e)],
+                points: vec![(super::stats::median(&ns), e)],
                 points_only: true,
             });
         }

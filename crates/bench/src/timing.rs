@@ -9,6 +9,7 @@ use shutter_core::{CameraPath, CameraTable, Scheme};
 
 use super::paths::BenchPath;
 use super::shader_f32::{render_origin, F32Exact, F32Table};
+use super::stats::Stat;
 
 /// The timing loop's size.
 #[derive(Clone, Copy, Debug)]
@@ -35,7 +36,7 @@ pub fn time_per_call<T>(xs: &[f64], repeats: usize, mut f: impl FnMut(f64) -> T)
     for &x in xs {
         black_box(f(black_box(x)));
     }
-    let mut per: Vec<f64> = (0..repeats.max(1))
+    let per: Vec<f64> = (0..repeats.max(1))
         .map(|_| {
             let start = Instant::now();
             for &x in xs {
@@ -44,11 +45,11 @@ pub fn time_per_call<T>(xs: &[f64], repeats: usize, mut f: impl FnMut(f64) -> T)
             start.elapsed().as_secs_f64() * 1e9 / xs.len() as f64
         })
         .collect();
-    per.sort_by(f64::total_cmp);
+    let s = Stat::of(&per);
     Timing {
-        median_ns: per[per.len() / 2],
-        min_ns: per[0],
-        max_ns: per[per.len() - 1],
+        median_ns: s.median,
+        min_ns: s.min,
+        max_ns: s.max,
     }
 }
 
