@@ -1,6 +1,7 @@
 //! End-to-end test of `shutter bench --quick` (issue 5): it writes every output, the
-//! figures are finite and behave as the math says, and the report states what the
-//! CSVs hold. Needs a Vulkan adapter (lavapipe): the GPU half runs too.
+//! figures are finite and behave as the math says, the report states what the CSVs
+//! hold, and `throughput.md` has its tables. Needs a Vulkan adapter (lavapipe): the GPU
+//! half runs too.
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -78,26 +79,38 @@ fn num(s: &str) -> f64 {
     s.parse().unwrap_or_else(|_| panic!("not a number: `{s}`"))
 }
 
-#[test]
-fn bench_quick_writes_consistent_outputs() {
+/// Run `shutter bench --quick` with `extra` flags into target/test-output/bench/`name`;
+/// assert it succeeded without a panic. Returns the output folder and stdout.
+fn run_quick(name: &str, extra: &[&str]) -> (std::path::PathBuf, String) {
     let out = root()
         .join("target")
         .join("test-output")
         .join("bench")
-        .join("quick");
+        .join(name);
     let _ = std::fs::remove_dir_all(&out);
     let o = Command::new(binary())
-        .args(["bench", "--quick", "--out"])
+        .args(["bench", "--quick"])
+        .args(extra)
+        .arg("--out")
         .arg(&out)
         .current_dir(root())
         .output()
         .unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(o.status.success(), "shutter bench --quick failed:\n{err}");
+    assert!(
+        o.status.success(),
+        "shutter bench --quick {} failed:\n{err}",
+        extra.join(" ")
+    );
     assert!(!err.contains("panicked"), "{err}");
+    (out, String::from_utf8_lossy(&o.stdout).into_owned())
+}
 
+/// Every output file exists; the SVGs are SVG.
+fn check_files(out: &Path) {
     for f in [
         "report.md",
+        "throughput.md",
         "accuracy.csv",
         "skipped.csv",
         "schemes.csv",
@@ -124,9 +137,13 @@ fn bench_quick_writes_consistent_outputs() {
             );
         }
     }
-    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+}
 
-    // Accuracy: finite, non-negative, and shaped as interpolation theory says.
+/// Errors of the nearest and linear tables by (scheme, path, evaluator): (N, px at 4K).
+type ByKey = HashMap<(String, String, String), Vec<(usize, f64)>>;
+
+/// Accuracy: finite, non-negative, and shaped as interpolation theory says.
+fn check_accuracy(out: &Path) -> ByKey {
     let acc = Csv::read(&out.join("accuracy.csv"));
     let px4k = acc.col("px_3840x2160");
     let mut by_key: HashMap<(String, String, String), Vec<(usize, f64)>> = HashMap::new();
@@ -193,7 +210,11 @@ fn bench_quick_writes_consistent_outputs() {
         }
     }
 
-    // The Pareto front in the report is the one the CSV implies.
+    by_key
+}
+
+/// The Pareto front in the report is the one the CSV implies.
+fn check_front(report: &str, by_key: &ByKey) {
     let sizes: Vec<usize> = {
         let mut s: Vec<usize> = by_key.values().flatten().map(|x| x.0).collect();
         s.sort();
@@ -218,8 +239,10 @@ fn bench_quick_writes_consistent_outputs() {
         let at = if ev == "nearest" { 3 } else { 4 };
         assert_eq!(cells[at], cell, "front row `{line}`: {ev} N");
     }
+}
 
-    // GPU: the device is named beside its figures; the static camera is the baseline.
+/// GPU: the device is named beside its figures; the static camera is the baseline.
+fn check_gpu_lookup(out: &Path, report: &str) {
     let lookup = Csv::read(&out.join("gpu_lookup.csv"));
     let recs = lookup.records();
     let device = recs[0]["device"];
@@ -243,14 +266,16 @@ fn bench_quick_writes_consistent_outputs() {
     for r in &recs {
         assert!(num(r["wall_median_ms"]) > 0.0, "{r:?}");
     }
+}
 
-    // The shader's exact evaluation is the scheme core defines: it agrees with a fine table.
+/// The shader's exact evaluation is the scheme core defines: it agrees with a fine
+/// table; and a bigger linear table is closer to exact than a 2-entry nearest one.
+fn check_exact_and_image_error(out: &Path) {
     for r in Csv::read(&out.join("exact_check.csv")).records() {
         assert!(num(r["rmse"]) < 1e-3, "shader exact vs linear-4096: {r:?}");
         assert!(num(r["primitive_mismatch"]) < 0.01, "{r:?}");
     }
 
-    // Image error: a bigger linear table is closer to exact than a 2-entry nearest one.
     let img_csv = Csv::read(&out.join("image_error.csv"));
     let img = img_csv.records();
     let get = |lookup: &str, n: &str| {
@@ -269,8 +294,10 @@ fn bench_quick_writes_consistent_outputs() {
         get("linear", biggest) < get("nearest", "2"),
         "linear {biggest} not better than nearest 2"
     );
+}
 
-    // Scale: every mesh has a build time; rendered ones have frame times.
+/// Scale: every mesh has a build time; rendered ones have frame times.
+fn check_scale(out: &Path) {
     for r in Csv::read(&out.join("scale_triangles.csv")).records() {
         assert!(
             num(r["build_ms"]) >= 0.0 && num(r["triangles"]) > 0.0,
@@ -283,6 +310,57 @@ fn bench_quick_writes_consistent_outputs() {
             );
         }
     }
+}
+
+/// Throughput: the four tables, each with its columns and finite positive rates.
+fn check_throughput(out: &Path) {
+    let text = std::fs::read_to_string(out.join("throughput.md")).unwrap();
+    assert!(text.starts_with("# Renderer throughput\n"), "{text}");
+    for (section, columns) in [
+        (
+            "## BVH build preset",
+            "| preset | build (s) | nodes | GPU primary Mrays/s | build + 16 spp frame (s) |",
+        ),
+        ("## Primary rays", "| tracer | rays | time (s) | Mrays/s |"),
+        (
+            "## Direct lighting",
+            "| tracer | samples | time (s) | Msamples/s |",
+        ),
+        (
+            "## Camera lookup cost",
+            "| lookup | frame (s) | vs static | share of frame |",
+        ),
+    ] {
+        let at = text
+            .find(section)
+            .unwrap_or_else(|| panic!("no `{section}` in throughput.md:\n{text}"));
+        assert!(text[at..].contains(columns), "{section}: no `{columns}`");
+    }
+    // The rate columns (the last of the tracer tables, the fourth of the presets').
+    for line in text.lines().filter(|l| l.starts_with("| ")) {
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        let rate = match cells[1] {
+            "GPU" | "GPU (wgpu compute)" => cells[4],
+            c if c.starts_with("CPU reference") => cells[4],
+            c if c.ends_with("_build") => cells[4],
+            _ => continue,
+        };
+        let v = num(rate);
+        assert!(v.is_finite() && v > 0.0, "`{line}`");
+    }
+}
+
+#[test]
+fn bench_quick_writes_consistent_outputs() {
+    let (out, _) = run_quick("quick", &[]);
+    check_files(&out);
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let by_key = check_accuracy(&out);
+    check_front(&report, &by_key);
+    check_gpu_lookup(&out, &report);
+    check_exact_and_image_error(&out);
+    check_scale(&out);
+    check_throughput(&out);
     assert!(
         report.contains("## The Pareto front") && report.contains("Quick"),
         "{report}"
@@ -291,23 +369,7 @@ fn bench_quick_writes_consistent_outputs() {
 
 #[test]
 fn bench_skip_gpu_measures_the_cpu_half_only() {
-    let out = root()
-        .join("target")
-        .join("test-output")
-        .join("bench")
-        .join("skip-gpu");
-    let _ = std::fs::remove_dir_all(&out);
-    let o = Command::new(binary())
-        .args(["bench", "--quick", "--skip-gpu", "--out"])
-        .arg(&out)
-        .current_dir(root())
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        o.status.success(),
-        "shutter bench --quick --skip-gpu failed:\n{err}"
-    );
+    let (out, stdout) = run_quick("skip-gpu", &["--skip-gpu"]);
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
         report.contains("GPU: not measured (--skip-gpu)"),
@@ -322,6 +384,11 @@ fn bench_skip_gpu_measures_the_cpu_half_only() {
         !out.join("gpu_lookup.csv").exists(),
         "no GPU figures without the GPU"
     );
+    let throughput = std::fs::read_to_string(out.join("throughput.md")).unwrap();
+    assert!(
+        throughput.contains("Not measured (--skip-gpu)."),
+        "{throughput}"
+    );
     // The front is printed on stdout too.
-    assert!(String::from_utf8_lossy(&o.stdout).contains("## The Pareto front"));
+    assert!(stdout.contains("## The Pareto front"));
 }

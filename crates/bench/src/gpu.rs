@@ -32,8 +32,8 @@ const NODE_BYTES: u64 = 80;
 
 /// The device, the kernels and the adapter's name.
 pub struct GpuBench {
-    gpu: Gpu,
-    renderer: GpuRenderer,
+    pub(crate) gpu: Gpu,
+    pub(crate) renderer: GpuRenderer,
     /// Adapter name and backend, as printed beside every GPU figure.
     pub device_name: String,
     /// The driver's own description.
@@ -71,7 +71,7 @@ impl GpuBench {
     }
 
     /// Upload a scene, or say why the adapter cannot hold it.
-    fn prepare(&self, scene: &Scene) -> Result<PreparedScene, String> {
+    pub(crate) fn prepare(&self, scene: &Scene) -> Result<PreparedScene, String> {
         let limits = self.gpu.device.limits();
         let binding = limits.max_storage_buffer_binding_size;
         let tri = scene.triangle_count() as u64 * TRIANGLE_BYTES;
@@ -87,7 +87,26 @@ impl GpuBench {
         Ok(self.renderer.prepare(&self.gpu.device, scene))
     }
 
-    /// One timed render, seconds.
+    /// One warm-up frame, then `repeats` (at least one) timed frames.
+    pub(crate) fn time_frames(
+        &self,
+        scene: &Scene,
+        prepared: &PreparedScene,
+        camera: &FrameCamera,
+        settings: &RenderSettings,
+        mode: u32,
+        repeats: usize,
+    ) -> Result<Vec<Frame>> {
+        self.render(scene, prepared, camera, settings, mode)?;
+        (0..repeats.max(1))
+            .map(|_| {
+                self.render(scene, prepared, camera, settings, mode)
+                    .map(|r| r.0)
+            })
+            .collect()
+    }
+
+    /// One timed render.
     fn render(
         &self,
         scene: &Scene,
@@ -136,7 +155,7 @@ fn frame_stats(frames: &[Frame]) -> (Stat, Option<Stat>) {
 }
 
 /// The camera of a benchmark path under `scheme`, for a `width` × `height` frame.
-fn camera(
+pub(crate) fn camera(
     keys: &[Key],
     scheme: Scheme,
     table: TableSize,

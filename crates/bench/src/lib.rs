@@ -31,8 +31,10 @@ mod report;
 mod schemes;
 mod shader_f32;
 mod stats;
+mod throughput;
 mod timing;
 
+use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -88,6 +90,8 @@ pub struct Config {
     pub exact_check: (Vec<&'static str>, (u32, u32), u32),
     /// Scale sweeps.
     pub scale: gpu::ScaleConfig,
+    /// The renderer's throughput.
+    pub throughput: throughput::ThroughputConfig,
 }
 
 fn powers_of_two(max: usize) -> Vec<usize> {
@@ -176,6 +180,7 @@ impl Config {
                 spps: vec![1, 2, 4, 8, 16, 32, 64],
                 spp_size: (320, 240),
             },
+            throughput: throughput::ThroughputConfig::full(),
         }
     }
 
@@ -239,6 +244,7 @@ impl Config {
                 spps: vec![1, 2],
                 spp_size: (80, 60),
             },
+            throughput: throughput::ThroughputConfig::quick(),
         }
     }
 }
@@ -457,6 +463,20 @@ pub fn run(args: Options) -> Result<()> {
             }
         }
     }
+    // The renderer's throughput, last: the tables measured so far, then the failure.
+    let (throughput_md, throughput_failure) = match &device {
+        None => ("Not measured (--skip-gpu).\n".to_string(), None),
+        Some(dev) => section(&mut sections, "throughput", || {
+            let mut md = String::new();
+            match throughput::run(dev, &args.assets, &config.throughput, &mut md) {
+                Ok(()) => (md, None),
+                Err(e) => {
+                    let _ = writeln!(md, "\n**Failed**: {e:#}");
+                    (md, Some(format!("throughput: {e:#}")))
+                }
+            }
+        }),
+    };
     sections.push(Section {
         name: "total".into(),
         seconds: start.elapsed().as_secs_f64(),
@@ -476,7 +496,9 @@ pub fn run(args: Options) -> Result<()> {
         started,
         command,
     };
-    let failures = report::write(&results, &out)?;
+    let mut failures = report::write(&results, &out)?;
+    throughput::write(&out, &results.command, &results.started, &throughput_md)?;
+    failures.extend(throughput_failure);
     // The front on stdout: the part of the report a reader wants first.
     if let Ok(text) = std::fs::read_to_string(out.join("report.md")) {
         if let Some(start) = text.find("## The Pareto front") {
