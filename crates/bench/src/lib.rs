@@ -19,18 +19,19 @@
 //!    pixels and samples, with BVH build time against triangles.
 
 mod accuracy;
+mod analysis;
 mod cpu_time;
 mod fit;
 mod gpu;
 mod mesh;
 mod metric;
-mod out;
 mod paths;
 mod plot;
 mod report;
 mod schemes;
 mod shader_f32;
 mod stats;
+mod table_out;
 mod throughput;
 mod timing;
 
@@ -496,17 +497,12 @@ pub fn run(args: Options) -> Result<()> {
         started,
         command,
     };
-    let mut failures = report::write(&results, &out)?;
+    let written = report::write(&results, &out)?;
     throughput::write(&out, &results.command, &results.started, &throughput_md)?;
+    let mut failures = written.failures;
     failures.extend(throughput_failure);
     // The front on stdout: the part of the report a reader wants first.
-    if let Ok(text) = std::fs::read_to_string(out.join("report.md")) {
-        if let Some(start) = text.find("## The Pareto front") {
-            let rest = &text[start..];
-            let end = rest.find("\n### ").unwrap_or(rest.len());
-            println!("{}", rest[..end].trim_end());
-        }
-    }
+    println!("{}", written.front.trim_end());
     eprintln!(
         "bench: wrote {} in {:.0} s",
         out.join("report.md").display(),

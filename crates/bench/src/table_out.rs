@@ -1,4 +1,4 @@
-//! Output helpers: CSV files, Markdown tables and number formatting.
+//! Tables out: CSV files (full precision), Markdown tables and number formatting.
 
 use std::fmt::Write as _;
 use std::path::Path;
