@@ -9,7 +9,7 @@ use super::gpu::{gpu_section, GpuSection};
 use super::plots::Curves;
 use super::Ctx;
 use crate::analysis;
-use crate::gpu::{FrameSweeps, MeshScale};
+use crate::gpu::{FrameSweeps, MeshScale, NODE_BYTES, TRIANGLE_BYTES};
 use crate::stats::Stat;
 use crate::table_out::{full, markdown, opt, sig, Table};
 
@@ -121,7 +121,8 @@ fn triangles(md: &mut String, cx: &Ctx, v: &[MeshScale], curves: &mut Curves) ->
             x.skipped.clone().unwrap_or_default(),
         ]);
         let with_median = |m: &Stat| format!("{} ({})", sig(m.min), sig(m.median));
-        let mib = (x.triangles as f64 * 48.0 + x.nodes as f64 * 80.0) / f64::from(1u32 << 20);
+        let mib = (x.triangles as f64 * TRIANGLE_BYTES as f64 + x.nodes as f64 * NODE_BYTES as f64)
+            / f64::from(1u32 << 20);
         let mut row = vec![
             x.name.clone(),
             x.triangles.to_string(),
