@@ -20,6 +20,7 @@
 
 mod accuracy;
 mod analysis;
+mod config;
 mod cpu_time;
 mod fit;
 mod gpu;
@@ -28,6 +29,7 @@ mod metric;
 mod paths;
 mod plot;
 mod report;
+mod results;
 mod schemes;
 mod shader_f32;
 mod stats;
@@ -40,10 +42,9 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use shutter_render::RenderSettings;
 
-use accuracy::SweepConfig;
-use metric::ImageGrid;
+pub use config::Config;
+pub use results::{GpuResults, Results, Section, CONTENDED};
 
 /// What one run of the benchmark does (the flags of `shutter bench`).
 #[derive(Clone, Debug)]
@@ -68,252 +69,6 @@ pub fn default_out(quick: bool) -> PathBuf {
     } else {
         "docs/bench"
     })
-}
-
-/// Everything one run measures, sized for a full or a quick run.
-#[derive(Clone, Debug)]
-pub struct Config {
-    /// Quick (smoke) run.
-    pub quick: bool,
-    /// Paths measured by the CPU sections.
-    pub paths: Vec<paths::BenchPath>,
-    /// Accuracy sweep.
-    pub sweep: SweepConfig,
-    /// Shutter times of the between-schemes comparison (and of the screen displacement).
-    pub scheme_times: (usize, usize),
-    /// CPU timing loop.
-    pub timing: timing::TimingConfig,
-    /// The lookup-cost measurement.
-    pub lookup: gpu::LookupConfig,
-    /// The image-error measurement.
-    pub image: gpu::ImageConfig,
-    /// The exact-against-table check: paths, frame, spp.
-    pub exact_check: (Vec<&'static str>, (u32, u32), u32),
-    /// Scale sweeps.
-    pub scale: gpu::ScaleConfig,
-    /// The renderer's throughput.
-    pub throughput: throughput::ThroughputConfig,
-}
-
-fn powers_of_two(max: usize) -> Vec<usize> {
-    (1..)
-        .map(|k| 1usize << k)
-        .take_while(|&n| n <= max)
-        .collect()
-}
-
-impl Config {
-    /// The default run: ~10 minutes on a 2-core machine with lavapipe.
-    pub fn full() -> Config {
-        Config {
-            quick: false,
-            paths: paths::all(),
-            sweep: SweepConfig {
-                table_sizes: powers_of_two(4096),
-                budgets_px: vec![0.1, 0.01],
-                grids: vec![ImageGrid::new(640, 480), ImageGrid::new(3840, 2160)],
-                per_interval: 8,
-                max_intervals: 1024,
-                exact_times: 8193,
-            },
-            scheme_times: (1025, 129),
-            timing: timing::TimingConfig {
-                evals: 2048,
-                repeats: 51,
-            },
-            lookup: gpu::LookupConfig {
-                width: 640,
-                height: 480,
-                spp: 2,
-                repeats: 25,
-                table_n: 64,
-            },
-            image: gpu::ImageConfig {
-                width: 160,
-                height: 120,
-                spp: 32,
-                reference_spp: 256,
-                table_sizes: vec![2, 8, 32, 128, 512],
-                paths: vec![
-                    "shift",
-                    "roll",
-                    "orbit-90",
-                    "turn-179",
-                    "spin-360",
-                    "dolly-zoom",
-                ],
-            },
-            exact_check: (vec!["shift", "orbit-90", "dolly-zoom"], (160, 120), 8),
-            scale: gpu::ScaleConfig {
-                meshes: vec![
-                    "teapot.obj",
-                    "bunny.obj",
-                    "dragon_res4.obj",
-                    "dragon_res3.obj",
-                    "dragon_res2.obj",
-                ],
-                procedural: vec![
-                    10_000, 31_600, 100_000, 316_000, 1_000_000, 2_500_000, 4_000_000,
-                ],
-                primary: RenderSettings {
-                    width: 640,
-                    height: 480,
-                    spp: 2,
-                    seed: 1,
-                },
-                shade: RenderSettings {
-                    width: 320,
-                    height: 240,
-                    spp: 4,
-                    seed: 1,
-                },
-                repeats: 7,
-                build_repeats: 3,
-                sizes: vec![
-                    (80, 60),
-                    (160, 120),
-                    (320, 240),
-                    (640, 480),
-                    (1280, 960),
-                    (1920, 1440),
-                ],
-                sizes_spp: 2,
-                spps: vec![1, 2, 4, 8, 16, 32, 64],
-                spp_size: (320, 240),
-            },
-            throughput: throughput::ThroughputConfig::full(),
-        }
-    }
-
-    /// The smoke run of the test suite.
-    pub fn quick() -> Config {
-        let keep = ["shift", "roll", "orbit-90"];
-        Config {
-            quick: true,
-            paths: paths::all()
-                .into_iter()
-                .filter(|p| keep.contains(&p.name))
-                .collect(),
-            sweep: SweepConfig {
-                table_sizes: powers_of_two(16),
-                budgets_px: vec![0.1],
-                grids: vec![ImageGrid::new(640, 480), ImageGrid::new(3840, 2160)],
-                per_interval: 4,
-                max_intervals: 64,
-                exact_times: 65,
-            },
-            scheme_times: (65, 9),
-            timing: timing::TimingConfig {
-                evals: 256,
-                repeats: 3,
-            },
-            lookup: gpu::LookupConfig {
-                width: 160,
-                height: 120,
-                spp: 1,
-                repeats: 2,
-                table_n: 16,
-            },
-            image: gpu::ImageConfig {
-                width: 64,
-                height: 48,
-                spp: 4,
-                reference_spp: 16,
-                table_sizes: vec![2, 16],
-                paths: vec!["shift"],
-            },
-            exact_check: (vec!["shift"], (64, 48), 1),
-            scale: gpu::ScaleConfig {
-                meshes: vec!["teapot.obj"],
-                procedural: vec![10_000, 40_000],
-                primary: RenderSettings {
-                    width: 160,
-                    height: 120,
-                    spp: 1,
-                    seed: 1,
-                },
-                shade: RenderSettings {
-                    width: 80,
-                    height: 60,
-                    spp: 1,
-                    seed: 1,
-                },
-                repeats: 1,
-                build_repeats: 1,
-                sizes: vec![(80, 60), (160, 120)],
-                sizes_spp: 1,
-                spps: vec![1, 2],
-                spp_size: (80, 60),
-            },
-            throughput: throughput::ThroughputConfig::quick(),
-        }
-    }
-}
-
-/// What the GPU sections measured (each `Err` holds why it failed).
-#[derive(Default)]
-pub struct GpuResults {
-    /// Adapter name and driver.
-    pub device: Option<(String, String)>,
-    /// Lookup share of frame time.
-    pub lookup: Option<Result<Vec<gpu::LookupCost>, String>>,
-    /// Image RMSE.
-    pub image: Option<Result<Vec<gpu::ImageError>, String>>,
-    /// Exact against a fine table.
-    pub exact_check: Option<Result<Vec<gpu::ExactCheck>, String>>,
-    /// Triangle sweep.
-    pub meshes: Option<Result<Vec<gpu::MeshScale>, String>>,
-    /// Image-size and sample sweeps (mesh name, sizes, samples).
-    pub frames: Option<Result<gpu::FrameSweeps, String>>,
-    /// Why the GPU half did not run at all.
-    pub not_run: Option<String>,
-    /// The adapter runs on the CPU (lavapipe).
-    pub cpu_adapter: bool,
-    /// The triangle sweep's growth rates use CPU time instead of wall time: the adapter
-    /// runs on the CPU and other processes used more than [`CONTENDED`] of the machine
-    /// during the sweep.
-    pub scale_cpu_basis: bool,
-    /// The same for the image-size and sample sweeps.
-    pub frames_cpu_basis: bool,
-    /// The lookup costs are stated by the per-round ratios (other processes used more
-    /// than [`CONTENDED`] of the machine meanwhile) rather than by the fastest frames.
-    pub lookup_paired: bool,
-}
-
-/// Everything one run measured.
-pub struct Results {
-    /// The configuration.
-    pub config: Config,
-    /// Accuracy sweep.
-    pub sweep: accuracy::Sweep,
-    /// Between schemes.
-    pub schemes: (Vec<schemes::SchemeRow>, Vec<schemes::Refusal>),
-    /// CPU cost.
-    pub cost: Vec<timing::CostRow>,
-    /// GPU sections.
-    pub gpu: GpuResults,
-    /// Wall time of each section, seconds.
-    pub sections: Vec<Section>,
-    /// Start time (UTC, ISO 8601).
-    pub started: String,
-    /// The command line.
-    pub command: String,
-}
-
-/// Share of the machine's CPU time used by other processes above which a CPU
-/// adapter's wall times are judged disturbed (one core of two busy elsewhere is 0.5).
-pub const CONTENDED: f64 = 0.15;
-
-/// One timed section of the run.
-#[derive(Clone, Debug)]
-pub struct Section {
-    /// Its name.
-    pub name: String,
-    /// Wall time, seconds.
-    pub seconds: f64,
-    /// Share of the machine's CPU time that other processes used meanwhile (Linux),
-    /// which disturbs every timing, lavapipe's most: it runs on the same cores.
-    pub others_cpu: Option<f64>,
 }
 
 fn section<T>(sections: &mut Vec<Section>, name: &str, f: impl FnOnce() -> T) -> T {
@@ -343,6 +98,102 @@ fn section<T>(sections: &mut Vec<Section>, name: &str, f: impl FnOnce() -> T) ->
 
 fn flat<T>(r: Result<T>) -> Result<T, String> {
     r.map_err(|e| format!("{e:#}"))
+}
+
+/// The command line as typed (arguments with spaces quoted), for the reports.
+fn command_line() -> String {
+    std::env::args()
+        .map(|a| if a.contains(' ') { format!("'{a}'") } else { a })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The GPU sections on the subject scene and the scale sweeps.
+fn gpu_sections(
+    dev: &gpu::GpuBench,
+    assets: &std::path::Path,
+    config: &Config,
+    sections: &mut Vec<Section>,
+) -> GpuResults {
+    let mut g = GpuResults {
+        device: Some((dev.device_name.clone(), dev.driver.clone())),
+        cpu_adapter: dev.cpu_adapter,
+        ..GpuResults::default()
+    };
+    eprintln!("bench: GPU sections on {}", dev.device_name);
+    let subject = section(sections, "GPU: load the subject scene", || {
+        gpu::subject_scene(assets)
+    });
+    let scene = match subject {
+        Err(e) => {
+            g.not_run = Some(format!("the subject scene did not load: {e:#}"));
+            return g;
+        }
+        Ok((_desc, scene)) => scene,
+    };
+    g.lookup = Some(section(sections, "GPU: lookup cost", || {
+        flat(gpu::lookup_cost(
+            dev,
+            &scene,
+            &config.lookup_path,
+            config.lookup,
+        ))
+    }));
+    let all_paths = paths::all();
+    g.image = Some(section(sections, "GPU: image error", || {
+        flat(gpu::image_error(dev, &scene, &all_paths, &config.image))
+    }));
+    g.exact_check = Some(section(sections, "GPU: exact against a fine table", || {
+        let (names, size, spp) = &config.exact_check;
+        flat(gpu::exact_check(
+            dev, &scene, &all_paths, names, *size, *spp,
+        ))
+    }));
+    g.meshes = Some(section(sections, "GPU: triangles and BVH build", || {
+        flat(gpu::triangle_sweep(dev, assets, &config.scale))
+    }));
+    g.frames = Some(section(sections, "GPU: pixels and samples", || {
+        flat(gpu::frame_sweeps(
+            dev,
+            assets,
+            &scene,
+            &config.orbit,
+            &config.scale,
+        ))
+    }));
+    let contended = |name: &str| {
+        sections
+            .iter()
+            .find(|s| s.name == name)
+            .and_then(|s| s.others_cpu)
+            .is_some_and(|o| o > CONTENDED)
+    };
+    g.scale_cpu_basis = dev.cpu_adapter && contended("GPU: triangles and BVH build");
+    g.frames_cpu_basis = dev.cpu_adapter && contended("GPU: pixels and samples");
+    g
+}
+
+/// The throughput section: its Markdown (the tables measured, then the failure if one
+/// stopped it) and the failure.
+fn throughput_section(
+    device: Option<&gpu::GpuBench>,
+    assets: &std::path::Path,
+    config: &Config,
+    sections: &mut Vec<Section>,
+) -> (String, Option<String>) {
+    let Some(dev) = device else {
+        return ("Not measured (--skip-gpu).\n".to_string(), None);
+    };
+    section(sections, "throughput", || {
+        let mut md = String::new();
+        match throughput::run(dev, assets, &config.throughput, &mut md) {
+            Ok(()) => (md, None),
+            Err(e) => {
+                let _ = writeln!(md, "\n**Failed**: {e:#}");
+                (md, Some(format!("throughput: {e:#}")))
+            }
+        }
+    })
 }
 
 /// Run the benchmark.
@@ -387,115 +238,33 @@ pub fn run(args: Options) -> Result<()> {
             config.timing,
             &config.paths,
             &config.sweep.table_sizes,
-            "orbit-90",
+            config.orbit.name,
         )
     });
-
-    let mut g = GpuResults::default();
-    match &device {
-        None => g.not_run = Some("--skip-gpu".into()),
-        Some(dev) => {
-            g.device = Some((dev.device_name.clone(), dev.driver.clone()));
-            g.cpu_adapter = dev.cpu_adapter;
-            eprintln!("bench: GPU sections on {}", dev.device_name);
-            let subject = section(&mut sections, "GPU: load the subject scene", || {
-                gpu::subject_scene(&args.assets)
-            });
-            match subject {
-                Err(e) => g.not_run = Some(format!("the subject scene did not load: {e:#}")),
-                Ok((_desc, scene)) => {
-                    let near = config
-                        .paths
-                        .iter()
-                        .find(|p| p.name == "near-identity")
-                        .cloned();
-                    let near = near.unwrap_or_else(|| {
-                        paths::all()
-                            .into_iter()
-                            .find(|p| p.name == "near-identity")
-                            .expect("near-identity path")
-                    });
-                    g.lookup = Some(section(&mut sections, "GPU: lookup cost", || {
-                        flat(gpu::lookup_cost(dev, &scene, &near, config.lookup))
-                    }));
-                    let all_paths = paths::all();
-                    g.image = Some(section(&mut sections, "GPU: image error", || {
-                        flat(gpu::image_error(dev, &scene, &all_paths, &config.image))
-                    }));
-                    g.exact_check = Some(section(
-                        &mut sections,
-                        "GPU: exact against a fine table",
-                        || {
-                            let (names, size, spp) = &config.exact_check;
-                            flat(gpu::exact_check(
-                                dev, &scene, &all_paths, names, *size, *spp,
-                            ))
-                        },
-                    ));
-                    g.meshes = Some(section(
-                        &mut sections,
-                        "GPU: triangles and BVH build",
-                        || flat(gpu::triangle_sweep(dev, &args.assets, &config.scale)),
-                    ));
-                    let orbit = all_paths
-                        .iter()
-                        .find(|p| p.name == "orbit-90")
-                        .expect("orbit-90 path");
-                    g.frames = Some(section(&mut sections, "GPU: pixels and samples", || {
-                        flat(gpu::frame_sweeps(
-                            dev,
-                            &args.assets,
-                            &scene,
-                            orbit,
-                            &config.scale,
-                        ))
-                    }));
-                    let contended = |name: &str| {
-                        sections
-                            .iter()
-                            .find(|s| s.name == name)
-                            .and_then(|s| s.others_cpu)
-                            .is_some_and(|o| o > CONTENDED)
-                    };
-                    g.scale_cpu_basis =
-                        dev.cpu_adapter && contended("GPU: triangles and BVH build");
-                    g.frames_cpu_basis = dev.cpu_adapter && contended("GPU: pixels and samples");
-                }
-            }
-        }
-    }
-    // The renderer's throughput, last: the tables measured so far, then the failure.
-    let (throughput_md, throughput_failure) = match &device {
-        None => ("Not measured (--skip-gpu).\n".to_string(), None),
-        Some(dev) => section(&mut sections, "throughput", || {
-            let mut md = String::new();
-            match throughput::run(dev, &args.assets, &config.throughput, &mut md) {
-                Ok(()) => (md, None),
-                Err(e) => {
-                    let _ = writeln!(md, "\n**Failed**: {e:#}");
-                    (md, Some(format!("throughput: {e:#}")))
-                }
-            }
-        }),
+    let gpu = match &device {
+        None => GpuResults {
+            not_run: Some("--skip-gpu".into()),
+            ..GpuResults::default()
+        },
+        Some(dev) => gpu_sections(dev, &args.assets, &config, &mut sections),
     };
+    // The renderer's throughput, last.
+    let (throughput_md, throughput_failure) =
+        throughput_section(device.as_ref(), &args.assets, &config, &mut sections);
     sections.push(Section {
         name: "total".into(),
         seconds: start.elapsed().as_secs_f64(),
         others_cpu: None,
     });
-    let command = std::env::args()
-        .map(|a| if a.contains(' ') { format!("'{a}'") } else { a })
-        .collect::<Vec<_>>()
-        .join(" ");
     let results = Results {
         config,
         sweep,
         schemes,
         cost,
-        gpu: g,
+        gpu,
         sections,
         started,
-        command,
+        command: command_line(),
     };
     let written = report::write(&results, &out)?;
     throughput::write(&out, &results.command, &results.started, &throughput_md)?;

@@ -128,3 +128,81 @@ pub fn all() -> Vec<BenchPath> {
     });
     paths
 }
+
+/// The paths by name, so a configuration names them without a string to mistype.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PathId {
+    /// `shift`.
+    Shift,
+    /// `roll`.
+    Roll,
+    /// `orbit-90`.
+    OrbitNinety,
+    /// `turn-179`.
+    Turn179,
+    /// `spin-360`.
+    Spin360,
+    /// `near-identity`.
+    NearIdentity,
+    /// `dolly-zoom`.
+    DollyZoom,
+    /// `far-1e5`.
+    Far1e5,
+}
+
+impl PathId {
+    /// Every path, in the order of [`all`].
+    pub const ALL: [PathId; 8] = [
+        PathId::Shift,
+        PathId::Roll,
+        PathId::OrbitNinety,
+        PathId::Turn179,
+        PathId::Spin360,
+        PathId::NearIdentity,
+        PathId::DollyZoom,
+        PathId::Far1e5,
+    ];
+
+    /// The path's name in every table and file.
+    pub const fn name(self) -> &'static str {
+        match self {
+            PathId::Shift => "shift",
+            PathId::Roll => "roll",
+            PathId::OrbitNinety => "orbit-90",
+            PathId::Turn179 => "turn-179",
+            PathId::Spin360 => "spin-360",
+            PathId::NearIdentity => "near-identity",
+            PathId::DollyZoom => "dolly-zoom",
+            PathId::Far1e5 => "far-1e5",
+        }
+    }
+
+    /// The path itself.
+    ///
+    /// # Panics
+    /// Never: [`PathId::ALL`] lists the paths of [`all`] in order (the test
+    /// `every_id_names_a_path`).
+    pub fn path(self) -> BenchPath {
+        all()
+            .into_iter()
+            .zip(PathId::ALL)
+            .find(|(_, id)| *id == self)
+            .map(|(p, _)| p)
+            .expect("PathId::ALL lists the paths of paths::all")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_id_names_a_path() {
+        let names: Vec<&str> = all().iter().map(|p| p.name).collect();
+        let ids: Vec<&str> = PathId::ALL.iter().map(|id| id.name()).collect();
+        assert_eq!(names, ids);
+        for id in PathId::ALL {
+            assert_eq!(id.path().name, id.name());
+        }
+    }
+}
