@@ -16,7 +16,9 @@
 //! 4. GPU (unless `--skip-gpu`): the lookup's share of frame time against a static
 //!    camera, the image RMSE of tables against a many-sample `exact` render, a check of
 //!    the shader's `exact` against a fine table, and render time against triangles,
-//!    pixels and samples, with BVH build time against triangles.
+//!    pixels and samples, with BVH build time against triangles;
+//! 5. throughput (unless `--skip-gpu`): BVH presets, primary rays and lit samples per
+//!    second beside the CPU reference, and the lookup's cost, into `throughput.md`.
 
 mod accuracy;
 mod analysis;
