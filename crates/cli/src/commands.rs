@@ -8,7 +8,7 @@ use shutter_core::scene::{load_camera, load_scene, SceneDesc};
 use shutter_core::{CameraPath, Lookup, Scheme};
 use shutter_render::{write_image, FrameCamera, Gpu, RenderJob, Scene};
 
-use crate::args::{Cli, Command, CompareArgs, Overrides, PathArgs, RenderArgs};
+use crate::args::{BenchArgs, Cli, Command, CompareArgs, Overrides, PathArgs, RenderArgs};
 use crate::device::Device;
 use crate::error::{bad, is_bad_input, render_error};
 use crate::grid;
@@ -20,8 +20,18 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Compare(a) => compare(a),
         Command::Path(a) => path(a),
         Command::Info => info(),
-        Command::Bench(a) => crate::bench::run(a),
+        Command::Bench(a) => bench(a),
     }
+}
+
+/// `shutter bench`: the flags as the benchmark's options; the work is in `shutter-bench`.
+fn bench(a: BenchArgs) -> Result<()> {
+    shutter_bench::run(shutter_bench::Options {
+        out: a.out.unwrap_or_else(|| shutter_bench::default_out(a.quick)),
+        quick: a.quick,
+        skip_gpu: a.skip_gpu,
+        assets: a.assets,
+    })
 }
 
 /// Apply command-line overrides to a scene (each already checked by its value parser).
