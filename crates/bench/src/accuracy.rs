@@ -6,12 +6,12 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use glam::{DMat4, DVec3};
-use shutter_core::{CameraPath, CameraTable, ErrorBudget, Lookup, Scheme};
+use glam::DMat4;
+use shutter_core::{CameraPath, ErrorBudget, Lookup, Scheme};
 
-use super::metric::{world_directions, ImageGrid, ARCSEC_PER_RAD};
+use super::metric::{ImageGrid, ARCSEC_PER_RAD};
 use super::paths::BenchPath;
-use super::shader_f32::{render_origin, F32Exact, F32Table};
+use super::twin::ShaderCamera;
 
 /// What the sweep measures.
 #[derive(Clone, Debug)]
@@ -127,7 +127,6 @@ fn measure(
             eye: 0.0,
         })
         .collect();
-    let (mut scratch, mut rd, mut ed) = (Vec::new(), Vec::new(), Vec::new());
     let mut results: Vec<(DMat4, f64)> = Vec::with_capacity(evals.len());
     for &x in xs {
         let r = reference.sample(x);
@@ -139,11 +138,9 @@ fn measure(
             m.eye = m.eye.max(d);
         }
         for (g, grid) in grids.iter().enumerate() {
-            world_directions(grid, &r.world_from_camera, r.fov_deg, &mut scratch, &mut rd);
             let pixel = grid.pixel_angle(r.fov_deg);
             for (m, (em, efov)) in out.iter_mut().zip(&results) {
-                world_directions(grid, em, *efov, &mut scratch, &mut ed);
-                let a = super::metric::max_angle(&rd, &ed);
+                let a = grid.max_angle((&r.world_from_camera, r.fov_deg), (em, *efov));
                 m.angle[g] = m.angle[g].max(a);
                 m.px[g] = m.px[g].max(a / pixel);
             }
@@ -174,21 +171,6 @@ fn row(
     }
 }
 
-/// The table `CameraTable::auto` builds for a budget, and the bound it states.
-pub fn auto_table(
-    path: &CameraPath,
-    lookup: Lookup,
-    budget: ErrorBudget,
-) -> Result<(CameraTable, f64), String> {
-    CameraTable::auto(path, 0.0, 1.0, lookup, budget)
-        .map(|(t, b)| (t, b.max_error_px))
-        .map_err(|e| e.to_string())
-}
-
-fn widen(origin: DVec3) -> impl Fn(super::shader_f32::F32Camera) -> (DMat4, f64) {
-    move |c| c.to_world(origin)
-}
-
 /// Measure one scheme on one path.
 fn one(cfg: &SweepConfig, scheme: Scheme, bp: &BenchPath, sweep: &Mutex<Sweep>) {
     let path = match CameraPath::new(scheme, bp.keys.clone()) {
@@ -204,18 +186,16 @@ fn one(cfg: &SweepConfig, scheme: Scheme, bp: &BenchPath, sweep: &Mutex<Sweep>) 
             return;
         }
     };
-    let origin = render_origin(&path, 0.0, 1.0);
-    let w = widen(origin);
     let mut rows = Vec::new();
     let mut skips = Vec::new();
 
     // exact-f32: the shader's own evaluation.
-    match F32Exact::new(&path, 0.0, origin) {
+    match ShaderCamera::exact(&path) {
         Some(ex) => {
             let xs: Vec<f64> = (0..cfg.exact_times)
                 .map(|i| i as f64 / (cfg.exact_times - 1) as f64)
                 .collect();
-            let evals: Vec<Eval<'_>> = vec![Box::new(|x: f64| w(ex.eval(x as f32)))];
+            let evals: Vec<Eval<'_>> = vec![Box::new(|x: f64| ex.eval(x))];
             let m = measure(&path, &xs, &evals, &cfg.grids);
             rows.push(row(scheme, bp.name, "exact-f32", None, &m[0], xs.len()));
         }
@@ -231,12 +211,12 @@ fn one(cfg: &SweepConfig, scheme: Scheme, bp: &BenchPath, sweep: &Mutex<Sweep>) 
 
     // Tables of fixed size.
     for &n in &cfg.table_sizes {
-        let table = CameraTable::uniform(&path, 0.0, 1.0, n);
-        let t32 = F32Table::new(table.entries(), origin);
+        let nearest = ShaderCamera::table(&path, n, Lookup::Nearest);
+        let linear = ShaderCamera::table(&path, n, Lookup::Linear);
         let xs = table_times(n, cfg.per_interval, cfg.max_intervals);
         let evals: Vec<Eval<'_>> = vec![
-            Box::new(|x: f64| w(t32.nearest(x as f32))),
-            Box::new(|x: f64| w(t32.linear(x as f32))),
+            Box::new(|x: f64| nearest.eval(x)),
+            Box::new(|x: f64| linear.eval(x)),
         ];
         let m = measure(&path, &xs, &evals, &cfg.grids);
         rows.push(row(scheme, bp.name, "nearest", Some(n), &m[0], xs.len()));
@@ -255,22 +235,15 @@ fn one(cfg: &SweepConfig, scheme: Scheme, bp: &BenchPath, sweep: &Mutex<Sweep>) 
                     height: grid.height,
                     max_error_px: budget_px,
                 };
-                match auto_table(&path, lookup, budget) {
-                    Ok((table, bound)) => {
-                        let n = table.entries().len();
-                        let t32 = F32Table::new(table.entries(), origin);
+                match ShaderCamera::auto(&path, lookup, budget) {
+                    Ok(camera) => {
+                        let (n, bound) = (camera.entries(), camera.bound_px());
                         let xs = table_times(n, cfg.per_interval, cfg.max_intervals);
-                        let evals: Vec<Eval<'_>> = vec![Box::new(|x: f64| {
-                            w(if lookup == Lookup::Nearest {
-                                t32.nearest(x as f32)
-                            } else {
-                                t32.linear(x as f32)
-                            })
-                        })];
+                        let evals: Vec<Eval<'_>> = vec![Box::new(|x: f64| camera.eval(x))];
                         let m = measure(&path, &xs, &evals, &cfg.grids);
                         let mut r = row(scheme, bp.name, name, Some(n), &m[0], xs.len());
                         r.budget = Some((budget_px, grid.label()));
-                        r.bound_px = Some(bound);
+                        r.bound_px = bound;
                         rows.push(r);
                     }
                     Err(e) => skips.push(Skip {

@@ -7,7 +7,7 @@
 //!
 //! Sections, in order (each timed; the report lists the times):
 //! 1. accuracy: every scheme × path, the shader's f32 `exact` (emulated on the host,
-//!    see [`shader_f32`]) and the tables (`nearest`, `linear`, N = 2 … 4096, and the N
+//!    see [`twin`]) and the tables (`nearest`, `linear`, N = 2 … 4096, and the N
 //!    that `CameraTable::auto` picks for 0.1 and 0.01 px), against the scheme's own f64
 //!    path, densely over the shutter, at 640×480 and 3840×2160;
 //! 2. between schemes: each scheme against `trs-slerp` and `lookat-lerp`, rigidity,
@@ -33,11 +33,11 @@ mod plot;
 mod report;
 mod results;
 mod schemes;
-mod shader_f32;
 mod stats;
 mod table_out;
 mod throughput;
 mod timing;
+mod twin;
 
 use std::fmt::Write as _;
 use std::path::PathBuf;

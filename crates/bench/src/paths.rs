@@ -3,7 +3,7 @@
 //! camera far from the origin. Each is a list of keys over the shutter [0, 1].
 
 use glam::DVec3;
-use shutter_core::{Key, LookAt, Pose};
+use shutter_core::Key;
 
 /// One benchmark path: a name, what it shows, and its keys (times 0 … 1).
 #[derive(Clone, Debug)]
@@ -20,11 +20,7 @@ pub struct BenchPath {
 }
 
 fn key(time: f64, eye: DVec3, look: DVec3, up: DVec3, fov_deg: f64) -> Key {
-    Key {
-        time,
-        pose: Pose::LookAt(LookAt { eye, look, up }),
-        fov_deg,
-    }
+    Key::look_at(time, eye, look, up, fov_deg)
 }
 
 fn v(x: f64, y: f64, z: f64) -> DVec3 {

@@ -5,7 +5,7 @@ use glam::DMat4;
 use shutter_core::metrics::{angular_speed, rigidity, screen_displacement_px};
 use shutter_core::{CameraPath, CameraSample, Scheme};
 
-use super::metric::{ImageGrid, RayComparer};
+use super::metric::ImageGrid;
 use super::paths::BenchPath;
 
 /// One scheme on one path.
@@ -87,12 +87,11 @@ pub fn run(
         let find = |s: Scheme| sampled.iter().find(|(k, _, _)| *k == s);
         let trs = find(Scheme::TrsSlerp);
         let lookat = find(Scheme::LookAtLerp).map(|x| &x.2);
-        let mut cmp = RayComparer::default();
-        let mut departure = |a: &[(DMat4, f64)], b: &[(DMat4, f64)]| {
+        let departure = |a: &[(DMat4, f64)], b: &[(DMat4, f64)]| {
             let mut px: f64 = 0.0;
             let mut eye: f64 = 0.0;
             for (x, y) in a.iter().zip(b) {
-                let angle = cmp.max_angle(grid, (&x.0, x.1), (&y.0, y.1));
+                let angle = grid.max_angle((&x.0, x.1), (&y.0, y.1));
                 px = px.max(angle / grid.pixel_angle(y.1));
                 eye = eye.max((x.0.w_axis - y.0.w_axis).length());
             }

@@ -21,7 +21,7 @@ use anyhow::{Context, Result};
 use glam::{DMat4, DVec3};
 use obvhs::BvhBuildParams;
 use shutter_core::scene::{AreaLight, TableSize};
-use shutter_core::{Key, LookAt, Lookup, Pose, Scheme};
+use shutter_core::{Key, Lookup, Scheme};
 use shutter_render::layout::MISS;
 use shutter_render::RenderMode;
 use shutter_render::{FrameCamera, ImageSettings, Lighting, Material, RenderJob, Scene};
@@ -115,15 +115,7 @@ fn look_camera(
     lookup: Lookup,
     table: usize,
 ) -> Result<FrameCamera> {
-    let key = |time, eye| Key {
-        time,
-        pose: Pose::LookAt(LookAt {
-            eye,
-            look,
-            up: DVec3::Y,
-        }),
-        fov_deg: 40.0,
-    };
+    let key = |time, eye| Key::look_at(time, eye, look, DVec3::Y, 40.0);
     camera(
         &[key(0.0, eye0), key(1.0, eye1)],
         Scheme::TrsSlerp,

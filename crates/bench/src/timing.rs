@@ -5,11 +5,11 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use shutter_core::{CameraPath, CameraTable, Scheme};
+use shutter_core::{CameraPath, CameraTable, Lookup, Scheme};
 
 use super::paths::BenchPath;
-use super::shader_f32::{render_origin, F32Exact, F32Table};
 use super::stats::Stat;
+use super::twin::ShaderCamera;
 
 /// The timing loop's size.
 #[derive(Clone, Copy, Debug)]
@@ -100,9 +100,8 @@ pub fn run(
                 n: None,
                 timing,
             });
-            let origin = render_origin(&path, 0.0, 1.0);
-            if let Some(ex) = F32Exact::new(&path, 0.0, origin) {
-                let timing = time_per_call(&xs, cfg.repeats, |t| ex.eval(t as f32).m);
+            if let Some(ex) = ShaderCamera::exact(&path) {
+                let timing = time_per_call(&xs, cfg.repeats, |t| ex.eval_f32(t as f32));
                 rows.push(CostRow {
                     evaluator: "exact-f32",
                     scheme: Some(scheme),
@@ -114,7 +113,8 @@ pub fn run(
             if scheme == Scheme::TrsSlerp && bp.name == lookup_path {
                 for &n in lookup_sizes {
                     let table = CameraTable::uniform(&path, 0.0, 1.0, n);
-                    let t32 = F32Table::new(table.entries(), origin);
+                    let nearest32 = ShaderCamera::table(&path, n, Lookup::Nearest);
+                    let linear32 = ShaderCamera::table(&path, n, Lookup::Linear);
                     let lookups: [(&'static str, Timing); 4] = [
                         (
                             "table-nearest-f64",
@@ -126,11 +126,11 @@ pub fn run(
                         ),
                         (
                             "table-nearest-f32",
-                            time_per_call(&xs, cfg.repeats, |t| t32.nearest(t as f32).m),
+                            time_per_call(&xs, cfg.repeats, |t| nearest32.eval_f32(t as f32)),
                         ),
                         (
                             "table-linear-f32",
-                            time_per_call(&xs, cfg.repeats, |t| t32.linear(t as f32).m),
+                            time_per_call(&xs, cfg.repeats, |t| linear32.eval_f32(t as f32)),
                         ),
                     ];
                     for (evaluator, timing) in lookups {

@@ -2,6 +2,8 @@
 //! Letters are drawn as capitals; characters without a glyph draw as a box outline.
 
 /// Glyph rows, top to bottom, 5 columns each ('#' = ink).
+///
+/// Long on purpose: it is the font's data, one arm a glyph, read as a table.
 fn glyph(c: char) -> [&'static str; 7] {
     match c.to_ascii_uppercase() {
         'A' => [

@@ -6,7 +6,7 @@ use anyhow::{anyhow, bail, Result};
 use shutter_core::scene::TableSize;
 use shutter_core::{Lookup, Scheme};
 use shutter_render::RenderMode;
-use shutter_render::{Image, ImageSettings, Scene};
+use shutter_render::{rmse, Image, ImageSettings, Scene};
 
 use super::{camera, GpuBench};
 
@@ -45,22 +45,6 @@ pub struct ImageError {
     pub rmse_vs_same_samples: f64,
     /// Mean pixel value of the reference, for scale.
     pub reference_mean: f64,
-}
-
-/// RMSE over pixels and channels.
-pub fn rmse(a: &Image, b: &Image) -> f64 {
-    let n = a.rgb.len().min(b.rgb.len()).max(1);
-    let sum: f64 = a
-        .rgb
-        .iter()
-        .zip(&b.rgb)
-        .map(|(x, y)| {
-            (0..3)
-                .map(|c| (f64::from(x[c]) - f64::from(y[c])).powi(2))
-                .sum::<f64>()
-        })
-        .sum();
-    (sum / (3 * n) as f64).sqrt()
 }
 
 fn mean(a: &Image) -> f64 {

@@ -14,7 +14,7 @@ use std::time::Instant;
 use anyhow::{anyhow, Context, Result};
 use glam::DVec3;
 use shutter_core::scene::{load_scene, CameraDesc, SceneDesc, TableSize};
-use shutter_core::{CameraPath, Key, Lookup, Scheme, Shutter, TimeWarp};
+use shutter_core::{CameraPath, Key, Lookup, Scheme, Shutter};
 use shutter_render::{
     FrameCamera, Gpu, GpuRenderer, Image, ImageSettings, Lighting, Material, PreparedScene,
     RenderError, RenderJob, RenderMode, Scene,
@@ -166,16 +166,10 @@ pub(crate) fn camera(
     width: u32,
     height: u32,
 ) -> Result<FrameCamera> {
+    let path = CameraPath::new(scheme, keys.to_vec())?;
     let desc = CameraDesc {
-        path: CameraPath::new(scheme, keys.to_vec())?,
-        shutter: Shutter {
-            open: 0.0,
-            close: 1.0,
-            warp: TimeWarp::Linear,
-        },
-        table,
-        lookup,
         max_error_px: 0.1,
+        ..CameraDesc::new(path, Shutter::UNIT, table, lookup)
     };
     Ok(FrameCamera::new(&desc, width, height)?)
 }

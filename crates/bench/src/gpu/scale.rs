@@ -7,7 +7,7 @@ use crate::stats::Stat;
 use anyhow::{anyhow, Result};
 use glam::DVec3;
 use shutter_core::scene::TableSize;
-use shutter_core::{Key, LookAt, Lookup, Pose, Scheme};
+use shutter_core::{Key, Lookup, Pose, Scheme};
 use shutter_render::RenderMode;
 use shutter_render::{ImageSettings, Scene};
 use std::path::Path;
@@ -73,15 +73,7 @@ fn framing_keys(lo: DVec3, hi: DVec3) -> Vec<Key> {
     let c = 0.5 * (lo + hi);
     let r = (0.5 * (hi - lo).length()).max(1e-6);
     let eye = c + DVec3::new(0.35, 0.45, 1.0).normalize() * (r / (20f64.to_radians().sin()));
-    let k = Key {
-        time: 0.0,
-        pose: Pose::LookAt(LookAt {
-            eye,
-            look: c,
-            up: DVec3::Y,
-        }),
-        fov_deg: 40.0,
-    };
+    let k = Key::look_at(0.0, eye, c, DVec3::Y, 40.0);
     vec![k, Key { time: 1.0, ..k }]
 }
 
