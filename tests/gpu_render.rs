@@ -454,10 +454,15 @@ fn image_4096() {
 }
 
 /// `lookup = exact` with a scheme the shader does not evaluate is a typed error that
-/// names the schemes it does.
+/// names the schemes it does (cubic: the shader reads its table, see the README).
 #[test]
 fn exact_lookup_of_other_schemes_is_refused() {
-    for scheme in [Scheme::Alexa, Scheme::AlexaLocal, Scheme::Screw] {
+    for scheme in [
+        Scheme::Alexa,
+        Scheme::AlexaLocal,
+        Scheme::Screw,
+        Scheme::Cubic,
+    ] {
         let desc = camera_desc(scheme, roll_keys(), Lookup::Exact, TableSize::Auto);
         let e = FrameCamera::new(&desc, 8, 8).unwrap_err();
         assert!(matches!(

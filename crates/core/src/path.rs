@@ -8,7 +8,7 @@ use crate::linalg::is_affine;
 use crate::lookat::LookAt;
 use crate::matrix_log::log;
 use crate::scheme::Scheme;
-use crate::scheme::{Alexa, AlexaLocal, LookAtLerp, MatrixLerp, Screw, TrsSlerp};
+use crate::scheme::{Alexa, AlexaLocal, Cubic, LookAtLerp, MatrixLerp, Screw, TrsSlerp};
 
 /// A key's pose: LookAt form or a camera-to-world matrix.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -61,6 +61,7 @@ enum Interp {
     Alexa(Alexa),
     AlexaLocal(AlexaLocal),
     Screw(Screw),
+    Cubic(Cubic),
 }
 
 #[derive(Clone, Debug)]
@@ -79,6 +80,7 @@ impl Interp {
             Interp::Alexa(x) => x.eval(s),
             Interp::AlexaLocal(x) => x.eval(s),
             Interp::Screw(x) => x.eval(s),
+            Interp::Cubic(x) => x.eval(s),
         }
     }
 }
@@ -180,7 +182,7 @@ impl CameraPath {
         }
         let trs: Vec<Trs> = if matches!(
             scheme,
-            Scheme::TrsSlerp | Scheme::AlexaLocal | Scheme::Screw
+            Scheme::TrsSlerp | Scheme::AlexaLocal | Scheme::Screw | Scheme::Cubic
         ) {
             matrices
                 .iter()
@@ -196,6 +198,12 @@ impl CameraPath {
                 .enumerate()
                 .map(|(i, m)| log(m).map_err(|e| e.at_key(i)))
                 .collect::<Result<_, _>>()?
+        } else {
+            Vec::new()
+        };
+        let cubic = if scheme == Scheme::Cubic {
+            let times: Vec<f64> = keys.iter().map(|k| k.time).collect();
+            Cubic::segments(&times, &trs)?
         } else {
             Vec::new()
         };
@@ -217,6 +225,7 @@ impl CameraPath {
                     )
                 }
                 Scheme::Screw => Interp::Screw(Screw::from_trs(&trs[i], &trs[i + 1])),
+                Scheme::Cubic => Interp::Cubic(cubic[i]),
             };
             let seg = Segment { interp, constant };
             // Belt and braces: a segment must evaluate finite.
@@ -267,7 +276,7 @@ impl CameraPath {
 
     /// The polar decomposition T·R·S of each key's matrix ([`decompose`] of
     /// [`CameraPath::key_matrices`], bit for bit), as the path computed it: `Some` for
-    /// the schemes built on it (`trs-slerp`, `alexa-local`, `screw`), `None` for the
+    /// the schemes built on it (`trs-slerp`, `alexa-local`, `screw`, `cubic`), `None` for the
     /// others. A renderer that mirrors `trs-slerp` can take these instead of
     /// decomposing the keys again.
     pub fn key_trs(&self) -> Option<&[Trs]> {
@@ -371,7 +380,7 @@ mod tests {
             let path = CameraPath::new(scheme, keys.clone()).unwrap();
             let built_on_trs = matches!(
                 scheme,
-                Scheme::TrsSlerp | Scheme::AlexaLocal | Scheme::Screw
+                Scheme::TrsSlerp | Scheme::AlexaLocal | Scheme::Screw | Scheme::Cubic
             );
             match path.key_trs() {
                 Some(trs) => {

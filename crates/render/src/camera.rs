@@ -9,6 +9,12 @@ use shutter_core::{CameraPath, CameraTable, Lookup, Scheme, Shutter};
 use crate::error::RenderError;
 
 /// The schemes the shader evaluates exactly (`lookup = "exact"`).
+///
+/// `cubic` is evaluated through a table only: its segments need per-segment control data
+/// (two tangents of T and of S, three rotation vectors and three quaternion exponentials
+/// per ray) that the per-key `ExactKey` buffer does not carry, while a linear table meets
+/// any pixel budget with the stated bound (`table/bound.rs`) at the cost of two entry
+/// reads; `lookup = "exact"` with it is refused with `RenderError::ExactUnsupported`.
 pub const EXACT_SCHEMES: [Scheme; 3] = [Scheme::MatrixLerp, Scheme::LookAtLerp, Scheme::TrsSlerp];
 
 /// Everything a frame needs from the camera: the path, the shutter, the table (or the

@@ -5,6 +5,7 @@ use std::str::FromStr;
 
 pub mod alexa;
 pub mod alexa_local;
+pub mod cubic;
 pub mod lookat_lerp;
 pub mod matrix_lerp;
 pub mod screw;
@@ -12,6 +13,7 @@ pub mod trs_slerp;
 
 pub use alexa::Alexa;
 pub use alexa_local::AlexaLocal;
+pub use cubic::{Cubic, HermiteKey, HermiteTrack};
 pub use lookat_lerp::LookAtLerp;
 pub use matrix_lerp::MatrixLerp;
 pub use screw::Screw;
@@ -33,17 +35,21 @@ pub enum Scheme {
     AlexaLocal,
     /// `screw`: dual-quaternion ScLERP of the rigid part, lerp of the stretch ([`Screw`]).
     Screw,
+    /// `cubic`: C1 through every key: Hermite T and S with non-uniform Catmull–Rom
+    /// tangents, a cumulative-Bézier quaternion spline for R ([`Cubic`]).
+    Cubic,
 }
 
 impl Scheme {
     /// Every scheme, in the order the CLI lists them.
-    pub const ALL: [Scheme; 6] = [
+    pub const ALL: [Scheme; 7] = [
         Scheme::MatrixLerp,
         Scheme::LookAtLerp,
         Scheme::TrsSlerp,
         Scheme::Alexa,
         Scheme::AlexaLocal,
         Scheme::Screw,
+        Scheme::Cubic,
     ];
 
     /// The scheme's name as the CLI and scene files spell it.
@@ -55,6 +61,7 @@ impl Scheme {
             Scheme::Alexa => "alexa",
             Scheme::AlexaLocal => "alexa-local",
             Scheme::Screw => "screw",
+            Scheme::Cubic => "cubic",
         }
     }
 
@@ -63,7 +70,7 @@ impl Scheme {
     pub fn is_rotation_based(self) -> bool {
         matches!(
             self,
-            Scheme::TrsSlerp | Scheme::Alexa | Scheme::AlexaLocal | Scheme::Screw
+            Scheme::TrsSlerp | Scheme::Alexa | Scheme::AlexaLocal | Scheme::Screw | Scheme::Cubic
         )
     }
 }
@@ -76,7 +83,7 @@ impl fmt::Display for Scheme {
 
 /// The error of parsing a scheme name.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown scheme `{0}`: expected one of matrix-lerp, lookat-lerp, trs-slerp, alexa, alexa-local, screw")]
+#[error("unknown scheme `{0}`: expected one of matrix-lerp, lookat-lerp, trs-slerp, alexa, alexa-local, screw, cubic")]
 pub struct UnknownScheme(pub String);
 
 impl FromStr for Scheme {

@@ -320,6 +320,7 @@ every_scheme! {
     alexa => Scheme::Alexa,
     alexa_local => Scheme::AlexaLocal,
     screw => Scheme::Screw,
+    cubic => Scheme::Cubic,
 }
 
 /// The checks of the rigid schemes (trs-slerp, alexa, alexa-local, screw).
@@ -461,6 +462,7 @@ rigid_scheme! {
     rigid_alexa => Scheme::Alexa, constant_speed: false,
     rigid_alexa_local => Scheme::AlexaLocal, constant_speed: false,
     rigid_screw => Scheme::Screw, constant_speed: true,
+    rigid_cubic => Scheme::Cubic, constant_speed: true,
 }
 
 /// The lab's shift: eye (1,1,8) → (5,1,8), look (0,0,0), up (0,1,0): lookat-lerp moves
@@ -518,8 +520,8 @@ fn matrix_lerp_and_lookat_lerp_accept_reflections() {
     }
 }
 
-/// Non-uniform scale with rotation: trs-slerp and screw give slerp(R)·lerp(S) of the
-/// known factors.
+/// Non-uniform scale with rotation: trs-slerp, screw and (on two keys) cubic give
+/// slerp(R)·lerp(S) of the known factors.
 #[test]
 fn nonuniform_scale_with_rotation() {
     let (sa, sb) = (
@@ -529,7 +531,7 @@ fn nonuniform_scale_with_rotation() {
     let n = DVec3::new(1.0, 1.0, 0.0);
     let a = DMat4::from_mat3_translation(rodrigues(n, 0.2) * sa, DVec3::ZERO);
     let b = DMat4::from_mat3_translation(rodrigues(n, 1.4) * sb, DVec3::ZERO);
-    for scheme in [Scheme::TrsSlerp, Scheme::Screw] {
+    for scheme in [Scheme::TrsSlerp, Scheme::Screw, Scheme::Cubic] {
         let p = CameraPath::new(scheme, vec![mkey(0.0, a), mkey(1.0, b)]).unwrap();
         for s in [0.3, 0.5, 0.8] {
             let want = rodrigues(n, 0.2 + 1.2 * s) * (sa * (1.0 - s) + sb * s);
@@ -624,3 +626,7 @@ fn fov_is_lerped_in_s() {
     assert_eq!(p.sample(3.0).fov_deg, 60.0);
     assert!(!p.is_static());
 }
+
+/// The checks of `cubic` alone: C1 at keys, closed forms through many keys.
+#[path = "tests_cubic.rs"]
+mod cubic_paths;

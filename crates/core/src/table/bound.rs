@@ -502,7 +502,7 @@ mod tests {
             eyes in proptest::array::uniform3(proptest::array::uniform3(-5.0f64..5.0)),
             looks in proptest::array::uniform3(proptest::array::uniform3(-1.0f64..1.0)),
             fovs in proptest::array::uniform3(20.0f64..90.0),
-            scheme in 0usize..6,
+            scheme in 0usize..Scheme::ALL.len(),
             n in 2usize..24,
             nearest in proptest::bool::ANY,
         ) {
