@@ -133,6 +133,48 @@ fn every_shipped_scene_parses_and_its_path_evaluates() {
     assert!(n >= 7, "found {n} scenes");
 }
 
+/// `scheme = "cubic"` in a scene file and `--scheme cubic`: `path --json` names it, passes
+/// through the keys and bends where trs-slerp kinks (a third key off the line).
+#[test]
+fn path_json_of_the_cubic_scheme() {
+    let d = scratch("path_json_cubic");
+    let p = d.join("cam.toml");
+    let third = "\n[[camera.keys]]\ntime = 2.0\neye = [5.0, 1.0, 4.0]\nlook = [0.0, 0.0, 0.0]\nup = [0.0, 1.0, 0.0]\nfov = 45.0\n";
+    std::fs::write(
+        &p,
+        format!("{}{third}", CAMERA.replace("trs-slerp", "cubic")),
+    )
+    .unwrap();
+    let eyes = |extra: &[&str]| {
+        let mut args = vec!["path", s(&p), "--times", "0,0.5,1,2", "--json"];
+        args.extend_from_slice(extra);
+        let o = run(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let eyes: Vec<[f64; 3]> = v["samples"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| {
+                let m = &x["camera_to_world"];
+                [0, 1, 2].map(|r| m[r][3].as_f64().unwrap())
+            })
+            .collect();
+        (v["scheme"].as_str().unwrap().to_string(), eyes)
+    };
+    let (name, cubic) = eyes(&[]);
+    assert_eq!(name, "cubic");
+    let (name, kinked) = eyes(&["--scheme", "trs-slerp"]);
+    assert_eq!(name, "trs-slerp");
+    for i in [0, 2, 3] {
+        assert_eq!(cubic[i], kinked[i], "a key time");
+    }
+    // trs-slerp is on the chord (3, 1, 8) at t = 0.5; cubic bends toward the third key.
+    assert_eq!(kinked[1], [3.0, 1.0, 8.0]);
+    assert!(cubic[1][2] > 8.0, "{:?}", cubic[1]);
+    assert_eq!(eyes(&["--scheme", "cubic"]).1, cubic);
+}
+
 #[test]
 fn path_json_has_rows_at_full_precision() {
     let d = scratch("path_json");

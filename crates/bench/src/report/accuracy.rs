@@ -291,10 +291,16 @@ fn skipped(md: &mut String, c: &Ctx) {
             refusals.join("\n")
         );
     }
+    let tabled: Vec<String> = Scheme::ALL
+        .into_iter()
+        .filter(|s| !shutter_render::EXACT_SCHEMES.contains(s))
+        .map(|s| format!("`{s}`"))
+        .collect();
     let _ = writeln!(
         md,
-        "\n`exact-f32` is measured for the shader's three schemes only; `alexa`, `alexa-local` and `screw` render through a \
+        "\n`exact-f32` is measured for the shader's three schemes only; {} render through a \
          table. Auto tables that no size up to the cap meets are listed in `skipped.csv` ({} of them).\n",
+        tabled.join(", "),
         r.sweep.skips.iter().filter(|s| s.what.starts_with("auto-")).count()
     );
 }
