@@ -122,8 +122,8 @@ fn pins() -> Vec<Pin> {
         Pin {
             args: &["compare", "assets/scenes/look-down-z.toml", "-o", "{out}"],
             out: "compare-down-z.png",
-            cpu: 0x1149_3273_5d88_9e10,
-            gpu: 0x8097_010d_7aad_76df,
+            cpu: 0x8565_dc8f_2c50_4f41,
+            gpu: 0x8892_5b50_edf7_ae3c,
         },
     ]
 }
