@@ -44,6 +44,7 @@ pub use glam;
 pub mod decompose;
 pub mod dual_quat;
 pub mod error;
+pub mod film;
 pub mod linalg;
 pub mod lookat;
 pub mod matrix_exp;

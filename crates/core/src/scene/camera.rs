@@ -1,5 +1,5 @@
 //! The `[camera]` table: keys, scheme, lookup, warp, table size, error budget and
-//! shutter, checked value by value and built into a validated [`CameraPath`].
+//! shutter (an interval or a film shutter), checked value by value and built into a validated [`CameraPath`].
 
 use toml::Spanned;
 
@@ -7,6 +7,7 @@ use super::check::{matrix_rows, vec3};
 use super::error::Located;
 use super::raw::{RawCamera, RawKey, RawTable, RawWarp};
 use super::{CameraDesc, TableSize};
+use crate::film::{FilmShutter, FilmShutterError, ShutterPosition};
 use crate::lookat::LookAt;
 use crate::path::{CameraPath, Key, Pose};
 use crate::scheme::Scheme;
@@ -188,6 +189,67 @@ fn shutter_interval(raw: Option<&Spanned<Vec<f64>>>, keys: &[Key]) -> Result<(f6
     Ok((v[0], v[1]))
 }
 
+/// The film camera's shutter (`camera.fps`, `camera.shutter_angle` (180° when absent),
+/// `camera.shutter_position` (`centre` when absent) and `camera.frame` (the first key's
+/// time in frames, t₀·fps, when absent)), as [`FilmShutter::interval`] derives it; `None`
+/// without `fps`. The film fields without `fps`, or `fps` with `shutter`, are errors.
+fn film_interval(c: &RawCamera, keys: &[Key]) -> Result<Option<(f64, f64)>, Located> {
+    let Some(fps) = &c.fps else {
+        let stray = [
+            ("shutter_angle", c.shutter_angle.as_ref().map(|x| x.span())),
+            (
+                "shutter_position",
+                c.shutter_position.as_ref().map(|x| x.span()),
+            ),
+            ("frame", c.frame.as_ref().map(|x| x.span())),
+        ];
+        if let Some((name, Some(span))) = stray.into_iter().find(|(_, s)| s.is_some()) {
+            return Err(Located::new(
+                span,
+                format!("`camera.{name}` needs `camera.fps`: the film shutter is derived from the frame rate"),
+            ));
+        }
+        return Ok(None);
+    };
+    if let Some(s) = &c.shutter {
+        return Err(Located::new(
+            s.span(),
+            "`camera.shutter` and `camera.fps` conflict: give either [open, close] or the film shutter (fps, shutter_angle, shutter_position, frame)",
+        ));
+    }
+    let position = match &c.shutter_position {
+        None => ShutterPosition::Centre,
+        Some(p) => p
+            .get_ref()
+            .parse::<ShutterPosition>()
+            .map_err(|e| Located::new(p.span(), format!("`camera.shutter_position`: {e}")))?,
+    };
+    let angle = c
+        .shutter_angle
+        .as_ref()
+        .map_or(FilmShutter::DEFAULT_ANGLE_DEG, |a| *a.get_ref());
+    let film = FilmShutter::new(*fps.get_ref(), angle, position).map_err(|e| {
+        let span = match e {
+            FilmShutterError::Angle(_) => c.shutter_angle.as_ref().map_or(fps.span(), |a| a.span()),
+            _ => fps.span(),
+        };
+        let field = match e {
+            FilmShutterError::Angle(_) => "shutter_angle",
+            _ => "fps",
+        };
+        Located::new(span, format!("`camera.{field}`: {e}"))
+    })?;
+    let frame = c
+        .frame
+        .as_ref()
+        .map_or(keys[0].time * film.fps, |f| *f.get_ref());
+    let interval = film.interval(frame).map_err(|e| {
+        let span = c.frame.as_ref().map_or(fps.span(), |f| f.span());
+        Located::new(span, format!("`camera.frame`: {e}"))
+    })?;
+    Ok(Some(interval))
+}
+
 /// The `[camera]` table, checked in the order of its fields' meaning: scheme, lookup,
 /// warp, budget, table size, keys, shutter, then the path the scheme builds.
 pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
@@ -210,7 +272,10 @@ pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
     let max_error_px = max_error_px(c.max_error_px.as_ref())?;
     let table = table_size(c.table.as_ref())?;
     let keys = keys(&c.keys)?;
-    let (open, close) = shutter_interval(c.shutter.as_ref(), &keys)?;
+    let (open, close) = match film_interval(c, &keys)? {
+        Some(interval) => interval,
+        None => shutter_interval(c.shutter.as_ref(), &keys)?,
+    };
     let path = CameraPath::new(scheme, keys)
         .map_err(|e| Located::new(raw.span(), format!("camera path ({scheme}): {e}")))?;
     Ok(CameraDesc {
@@ -220,4 +285,79 @@ pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
         lookup,
         max_error_px,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::super::file::{parse_camera, SceneError};
+
+    /// Two keys at 0 s and 1 s; `extra` goes into `[camera]`.
+    fn film(extra: &str) -> Result<(f64, f64), (usize, usize, String)> {
+        let text = format!(
+            "[camera]\n{extra}\n[[camera.keys]]\ntime = 0.0\neye = [0.0, 0.0, 5.0]\nlook = [0.0, 0.0, 0.0]\nup = [0.0, 1.0, 0.0]\nfov = 40.0\n[[camera.keys]]\ntime = 1.0\neye = [1.0, 0.0, 5.0]\nlook = [0.0, 0.0, 0.0]\nup = [0.0, 1.0, 0.0]\nfov = 40.0\n"
+        );
+        match parse_camera(&text, Path::new("c.toml")) {
+            Ok(c) => Ok((c.shutter.open, c.shutter.close)),
+            Err(SceneError::At {
+                line, col, message, ..
+            }) => Err((line, col, message)),
+            Err(e) => panic!("{e}"),
+        }
+    }
+
+    #[test]
+    fn film_shutter_gives_the_frame_interval() {
+        // 24 fps, frame 12 is at 0.5 s; 180° (the default) exposes 1/48 s.
+        let l = 1.0 / 48.0;
+        assert_eq!(
+            film("fps = 24\nframe = 12"),
+            Ok((0.5 - l / 2.0, 0.5 + l / 2.0))
+        );
+        assert_eq!(
+            film("fps = 24.0\nframe = 12.0\nshutter_angle = 180.0\nshutter_position = \"centre\""),
+            Ok((0.5 - l / 2.0, 0.5 + l / 2.0))
+        );
+        assert_eq!(
+            film("fps = 24\nframe = 12\nshutter_position = \"start\""),
+            Ok((0.5, 0.5 + l))
+        );
+        assert_eq!(
+            film("fps = 24\nframe = 12\nshutter_position = \"end\""),
+            Ok((0.5 - l, 0.5))
+        );
+        // 360° at 4 fps, frame defaults to the first key's (t₀·fps = 0).
+        assert_eq!(film("fps = 4\nshutter_angle = 360"), Ok((-0.125, 0.125)));
+        // Without fps the interval is the keys' span, as before.
+        assert_eq!(film(""), Ok((0.0, 1.0)));
+    }
+
+    #[test]
+    fn film_shutter_errors_are_located() {
+        let (line, _, m) = film("shutter_angle = 90.0").unwrap_err();
+        assert_eq!(line, 2);
+        assert!(
+            m.contains("`camera.shutter_angle` needs `camera.fps`"),
+            "{m}"
+        );
+        let (line, col, m) = film("fps = 24\nshutter = [0.0, 0.5]").unwrap_err();
+        assert_eq!((line, col), (3, 11));
+        assert!(m.contains("conflict"), "{m}");
+        let (line, _, m) = film("fps = 0").unwrap_err();
+        assert_eq!(line, 2);
+        assert!(m.contains("`camera.fps`") && m.contains("> 0"), "{m}");
+        let (line, _, m) = film("fps = 24\nshutter_angle = 400").unwrap_err();
+        assert_eq!(line, 3);
+        assert!(m.contains("(0°, 360°]"), "{m}");
+        let (line, _, m) = film("fps = 24\nshutter_angle = 0").unwrap_err();
+        assert_eq!(line, 3);
+        assert!(m.contains("`camera.shutter_angle`"), "{m}");
+        let (line, _, m) = film("fps = 24\nshutter_position = \"center\"").unwrap_err();
+        assert_eq!(line, 3);
+        assert!(m.contains("centre, start, end"), "{m}");
+        let (line, _, m) = film("fps = 24\nframe = nan").unwrap_err();
+        assert_eq!(line, 3);
+        assert!(m.contains("`camera.frame`"), "{m}");
+    }
 }

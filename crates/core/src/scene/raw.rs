@@ -38,6 +38,10 @@ pub(super) struct RawImage {
 pub(super) struct RawCamera {
     pub(super) scheme: Option<Spanned<String>>,
     pub(super) shutter: Option<Spanned<Vec<f64>>>,
+    pub(super) fps: Option<Spanned<f64>>,
+    pub(super) shutter_angle: Option<Spanned<f64>>,
+    pub(super) shutter_position: Option<Spanned<String>>,
+    pub(super) frame: Option<Spanned<f64>>,
     pub(super) warp: Option<Spanned<RawWarp>>,
     pub(super) table: Option<Spanned<RawTable>>,
     pub(super) lookup: Option<Spanned<String>>,
