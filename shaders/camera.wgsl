@@ -26,6 +26,14 @@ fn warp_shutter(u: f32) -> f32 {
     }
 }
 
+// The rolling shutter: image row y is sensor row k (y, or height − 1 − y bottom-up), which
+// sees warped fraction w at shutter fraction k·row_delay + exposure·w (exactly w for a
+// global shutter: row_delay = 0, exposure = 1).
+fn row_fraction(y: u32, w: f32) -> f32 {
+    let k = select(y, frame.height - 1u - y, camera.rows_bottom_up != 0u);
+    return f32(k) * camera.row_delay + camera.exposure * w;
+}
+
 fn table_entry(i: u32) -> CameraSample {
     let e = camera_entries[i];
     return CameraSample(e.world_from_camera, e.fov_deg);

@@ -107,6 +107,13 @@ struct CameraParams {
     open: f32,
     close: f32,
     aspect: f32,
+    // Rolling shutter: sensor row k sees shutter fraction k·row_delay + exposure·w
+    // (row_delay = readout / height, exposure = 1 − readout; 0 and 1 for a global shutter).
+    row_delay: f32,
+    exposure: f32,
+    // 1: the bottom image row is sensor row 0.
+    rows_bottom_up: u32,
+    _pad0: u32,
 }
 
 // Table entry i at x_i = i / (N − 1) of the shutter.

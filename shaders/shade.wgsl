@@ -151,7 +151,7 @@ fn render(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invocati
     let s = pass_params.sample_index;
     let jitter = sample_2d(pixel, s, DIM_PIXEL, frame.seed);
     let u = sample_1d(pixel, s, DIM_TIME, frame.seed);
-    let w = warp_shutter(u);
+    let w = row_fraction(y, warp_shutter(u));
     let time = camera.open * (1.0 - w) + camera.close * w;
     let cam = camera_at(w, time);
     let ray = generate_ray(vec2<f32>(f32(x) + jitter.x, f32(y) + jitter.y), cam);

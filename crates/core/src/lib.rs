@@ -53,6 +53,7 @@ pub mod matrix_sqrt;
 pub mod metrics;
 pub mod path;
 pub mod pixel_error;
+pub mod rolling;
 pub mod scene;
 pub mod scheme;
 pub mod slerp;

@@ -8,6 +8,7 @@ use glam::{DMat4, DVec3};
 
 use crate::error::PathError;
 use crate::path::CameraPath;
+use crate::rolling::RollingShutter;
 use crate::table::{CameraTable, ErrorBudget, Lookup};
 use crate::warp::Shutter;
 
@@ -47,6 +48,8 @@ pub struct CameraDesc {
     pub lookup: Lookup,
     /// Error budget of `TableSize::Auto`, pixels.
     pub max_error_px: f64,
+    /// The rolling shutter ([`RollingShutter::GLOBAL`] for a global shutter).
+    pub rolling: RollingShutter,
 }
 
 /// The error budget of `TableSize::Auto` when a scene file gives none, pixels.
@@ -63,6 +66,7 @@ impl CameraDesc {
             table,
             lookup,
             max_error_px: DEFAULT_MAX_ERROR_PX,
+            rolling: RollingShutter::GLOBAL,
         }
     }
 

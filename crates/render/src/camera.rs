@@ -3,6 +3,7 @@
 
 use glam::DVec3;
 use shutter_core::decompose::Trs;
+use shutter_core::rolling::RollingShutter;
 use shutter_core::scene::{CameraDesc, FrameTable};
 use shutter_core::{CameraPath, CameraTable, Lookup, Scheme, Shutter};
 
@@ -25,6 +26,7 @@ pub struct FrameCamera {
     shutter: Shutter,
     table: FrameTable,
     origin: DVec3,
+    rolling: RollingShutter,
     /// Polar decompositions of the keys, for the exact trs-slerp evaluation.
     trs_keys: Vec<Trs>,
     width: u32,
@@ -56,6 +58,7 @@ impl FrameCamera {
             origin: camera.render_origin(),
             path,
             shutter: camera.shutter,
+            rolling: camera.rolling,
             table,
             trs_keys,
             width,
@@ -106,6 +109,11 @@ impl FrameCamera {
     /// The shutter.
     pub fn shutter(&self) -> Shutter {
         self.shutter
+    }
+
+    /// The rolling shutter (`RollingShutter::GLOBAL` for a global one).
+    pub fn rolling(&self) -> RollingShutter {
+        self.rolling
     }
 
     /// The key decompositions of the exact trs-slerp evaluation (empty otherwise).

@@ -210,7 +210,7 @@ fn pixel_sample(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32, s: u32) -> ([
     let pixel = y.wrapping_mul(settings.width).wrapping_add(x);
     let jitter = sample_2d(pixel, s, DIM_PIXEL, settings.seed);
     let u = sample_1d(pixel, s, DIM_TIME, settings.seed);
-    let c = cam.sample(u);
+    let c = cam.sample_row(u, y);
     let ray = cam.generate_ray(
         [x as f32 + jitter[0], y as f32 + jitter[1]],
         c,

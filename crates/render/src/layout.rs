@@ -183,8 +183,17 @@ pub struct CameraParams {
     pub close: f32,
     /// width / height.
     pub aspect: f32,
+    /// Rolling shutter: the shutter fraction by which each sensor row opens after the
+    /// previous, readout / height (0 for a global shutter).
+    pub row_delay: f32,
+    /// Rolling shutter: the fraction of the shutter each row stays open, 1 − readout.
+    pub exposure: f32,
+    /// Rolling shutter: 1 when the bottom row opens first, else 0.
+    pub rows_bottom_up: u32,
+    /// Padding.
+    pub _pad0: u32,
 }
-const _: () = assert!(size_of::<CameraParams>() == 32);
+const _: () = assert!(size_of::<CameraParams>() == 48);
 
 /// A table entry (render space).
 #[repr(C)]

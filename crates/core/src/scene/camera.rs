@@ -5,11 +5,12 @@ use toml::Spanned;
 
 use super::check::{matrix_rows, vec3};
 use super::error::Located;
-use super::raw::{RawCamera, RawKey, RawTable, RawWarp};
+use super::raw::{RawCamera, RawKey, RawRolling, RawTable, RawWarp};
 use super::{CameraDesc, TableSize};
 use crate::film::{FilmShutter, FilmShutterError, ShutterPosition};
 use crate::lookat::LookAt;
 use crate::path::{CameraPath, Key, Pose};
+use crate::rolling::{RollingShutter, RowDirection};
 use crate::scheme::Scheme;
 use crate::table::{Lookup, TABLE_FIXED_MAX};
 use crate::warp::{Shutter, TimeWarp};
@@ -250,6 +251,27 @@ fn film_interval(c: &RawCamera, keys: &[Key]) -> Result<Option<(f64, f64)>, Loca
     Ok(Some(interval))
 }
 
+/// `camera.rolling_shutter = { readout = r, direction = "top-down" | "bottom-up" }`,
+/// 0 ≤ r ≤ 1; the global shutter when absent.
+fn rolling(raw: Option<&Spanned<RawRolling>>) -> Result<RollingShutter, Located> {
+    let Some(r) = raw else {
+        return Ok(RollingShutter::GLOBAL);
+    };
+    let rr = r.get_ref();
+    let direction = match &rr.direction {
+        None => RowDirection::TopDown,
+        Some(d) => d.get_ref().parse::<RowDirection>().map_err(|e| {
+            Located::new(d.span(), format!("`camera.rolling_shutter.direction`: {e}"))
+        })?,
+    };
+    RollingShutter::new(*rr.readout.get_ref(), direction).map_err(|e| {
+        Located::new(
+            rr.readout.span(),
+            format!("`camera.rolling_shutter.readout`: {e}"),
+        )
+    })
+}
+
 /// The `[camera]` table, checked in the order of its fields' meaning: scheme, lookup,
 /// warp, budget, table size, keys, shutter, then the path the scheme builds.
 pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
@@ -271,6 +293,7 @@ pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
     let warp = warp(c.warp.as_ref())?;
     let max_error_px = max_error_px(c.max_error_px.as_ref())?;
     let table = table_size(c.table.as_ref())?;
+    let rolling = rolling(c.rolling_shutter.as_ref())?;
     let keys = keys(&c.keys)?;
     let (open, close) = match film_interval(c, &keys)? {
         Some(interval) => interval,
@@ -284,6 +307,7 @@ pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
         table,
         lookup,
         max_error_px,
+        rolling,
     })
 }
 
@@ -331,6 +355,43 @@ mod tests {
         assert_eq!(film("fps = 4\nshutter_angle = 360"), Ok((-0.125, 0.125)));
         // Without fps the interval is the keys' span, as before.
         assert_eq!(film(""), Ok((0.0, 1.0)));
+    }
+
+    #[test]
+    fn rolling_shutter_is_read_and_checked() {
+        use crate::rolling::{RollingShutter, RowDirection};
+        let parse = |extra: &str| {
+            let text = format!("[camera]\n{extra}\n[[camera.keys]]\ntime = 0.0\neye = [0.0, 0.0, 5.0]\nlook = [0.0, 0.0, 0.0]\nup = [0.0, 1.0, 0.0]\nfov = 40.0\n");
+            parse_camera(&text, Path::new("c.toml"))
+        };
+        assert_eq!(parse("").unwrap().rolling, RollingShutter::GLOBAL);
+        let r = parse("rolling_shutter = { readout = 0.3 }")
+            .unwrap()
+            .rolling;
+        assert_eq!(r, RollingShutter::new(0.3, RowDirection::TopDown).unwrap());
+        let r = parse("rolling_shutter = { readout = 0.5, direction = \"bottom-up\" }")
+            .unwrap()
+            .rolling;
+        assert_eq!(r.direction, RowDirection::BottomUp);
+        for (bad, want) in [
+            (
+                "rolling_shutter = { readout = 1.5 }",
+                "`camera.rolling_shutter.readout`",
+            ),
+            (
+                "rolling_shutter = { readout = 0.2, direction = \"up\" }",
+                "top-down or bottom-up",
+            ),
+            ("rolling_shutter = { readout = 0.2, rows = 3 }", "rows"),
+            ("rolling_shutter = { direction = \"top-down\" }", "readout"),
+        ] {
+            let e = parse(bad).unwrap_err();
+            let SceneError::At { line, message, .. } = &e else {
+                panic!("{e}")
+            };
+            assert_eq!(*line, 2, "{bad}");
+            assert!(message.contains(want), "{bad}: {message}");
+        }
     }
 
     #[test]

@@ -42,11 +42,19 @@ pub(super) struct RawCamera {
     pub(super) shutter_angle: Option<Spanned<f64>>,
     pub(super) shutter_position: Option<Spanned<String>>,
     pub(super) frame: Option<Spanned<f64>>,
+    pub(super) rolling_shutter: Option<Spanned<RawRolling>>,
     pub(super) warp: Option<Spanned<RawWarp>>,
     pub(super) table: Option<Spanned<RawTable>>,
     pub(super) lookup: Option<Spanned<String>>,
     pub(super) max_error_px: Option<Spanned<f64>>,
     pub(super) keys: Spanned<Vec<Spanned<RawKey>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawRolling {
+    pub(super) readout: Spanned<f64>,
+    pub(super) direction: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]

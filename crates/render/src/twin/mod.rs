@@ -13,6 +13,7 @@
 pub mod math;
 
 use glam::{DMat4, DQuat, DVec3, Mat3, Mat4, Vec3, Vec4};
+use shutter_core::rolling::RowDirection;
 use shutter_core::{Lookup, Scheme, TimeWarp};
 
 use crate::camera::FrameCamera;
@@ -23,6 +24,8 @@ use math::{key_segment, look_at, quat_to_mat3, slerp, trs};
 #[derive(Clone, Debug)]
 pub struct CameraTwin {
     params: CameraParams,
+    /// The frame's height in rows (the shader's `frame.height`).
+    height: u32,
     lookup: CameraLookup,
     warp: WarpCode,
     entries: Vec<CameraEntry>,
@@ -125,6 +128,7 @@ impl CameraTwin {
     /// times relative to the shutter's opening.
     pub fn new(camera: &FrameCamera, render_origin: DVec3) -> CameraTwin {
         let shutter = camera.shutter();
+        let rolling = camera.rolling();
         let (warp, warp_exponent) = warp_code(shutter.warp);
         let lookup = lookup_code(camera);
         let (entries, keys) = match camera.table() {
@@ -152,9 +156,14 @@ impl CameraTwin {
             open: 0.0,
             close: (shutter.close - shutter.open) as f32,
             aspect: (f64::from(width) / f64::from(height)) as f32,
+            row_delay: (rolling.readout / f64::from(height)) as f32,
+            exposure: (1.0 - rolling.readout) as f32,
+            rows_bottom_up: u32::from(rolling.direction == RowDirection::BottomUp),
+            _pad0: 0,
         };
         CameraTwin {
             params,
+            height,
             lookup,
             warp,
             entries,
@@ -199,10 +208,29 @@ impl CameraTwin {
         }
     }
 
-    /// The render kernel's camera at shutter fraction u: warp, key time
-    /// open·(1 − w) + close·w (relative to open), then [`CameraTwin::camera_at`].
+    /// The render kernel's camera at shutter fraction u for image row 0 (the top row):
+    /// [`CameraTwin::sample_row`]`(u, 0)`; with a global shutter, any row's.
     pub fn sample(&self, u: f32) -> (Mat4, f32) {
-        let w = self.warp(u);
+        self.sample_row(u, 0)
+    }
+
+    /// `row_fraction` of camera.wgsl: the shutter fraction k·row_delay + exposure·w at
+    /// which image row `y` (sensor row k) sees warped fraction w.
+    pub fn row_fraction(&self, y: u32, w: f32) -> f32 {
+        let p = &self.params;
+        let k = if p.rows_bottom_up != 0 {
+            self.height - 1 - y
+        } else {
+            y
+        };
+        k as f32 * p.row_delay + p.exposure * w
+    }
+
+    /// The render kernel's camera at shutter fraction u in image row `y`: warp,
+    /// [`CameraTwin::row_fraction`], key time open·(1 − w) + close·w (relative to open),
+    /// then [`CameraTwin::camera_at`].
+    pub fn sample_row(&self, u: f32, y: u32) -> (Mat4, f32) {
+        let w = self.row_fraction(y, self.warp(u));
         let time = self.params.open * (1.0 - w) + self.params.close * w;
         self.camera_at(w, time)
     }
