@@ -3,12 +3,19 @@
 
 use glam::DVec3;
 use shutter_core::decompose::Trs;
+use shutter_core::rolling::RollingShutter;
 use shutter_core::scene::{CameraDesc, FrameTable};
 use shutter_core::{CameraPath, CameraTable, Lookup, Scheme, Shutter};
 
 use crate::error::RenderError;
 
 /// The schemes the shader evaluates exactly (`lookup = "exact"`).
+///
+/// `cubic` is evaluated through a table only: its segments need per-segment control data
+/// (two tangents of T and of S, three rotation vectors and three quaternion exponentials
+/// per ray) that the per-key `ExactKey` buffer does not carry, while a linear table meets
+/// any pixel budget with the stated bound (`table/bound.rs`) at the cost of two entry
+/// reads; `lookup = "exact"` with it is refused with `RenderError::ExactUnsupported`.
 pub const EXACT_SCHEMES: [Scheme; 3] = [Scheme::MatrixLerp, Scheme::LookAtLerp, Scheme::TrsSlerp];
 
 /// Everything a frame needs from the camera: the path, the shutter, the table (or the
@@ -19,6 +26,7 @@ pub struct FrameCamera {
     shutter: Shutter,
     table: FrameTable,
     origin: DVec3,
+    rolling: RollingShutter,
     /// Polar decompositions of the keys, for the exact trs-slerp evaluation.
     trs_keys: Vec<Trs>,
     width: u32,
@@ -50,6 +58,7 @@ impl FrameCamera {
             origin: camera.render_origin(),
             path,
             shutter: camera.shutter,
+            rolling: camera.rolling,
             table,
             trs_keys,
             width,
@@ -100,6 +109,11 @@ impl FrameCamera {
     /// The shutter.
     pub fn shutter(&self) -> Shutter {
         self.shutter
+    }
+
+    /// The rolling shutter (`RollingShutter::GLOBAL` for a global one).
+    pub fn rolling(&self) -> RollingShutter {
+        self.rolling
     }
 
     /// The key decompositions of the exact trs-slerp evaluation (empty otherwise).
