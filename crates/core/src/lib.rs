@@ -52,6 +52,7 @@ pub mod matrix_sqrt;
 pub mod metrics;
 pub mod path;
 pub mod pixel_error;
+pub(crate) mod rotation_stretch;
 pub mod scene;
 pub mod scheme;
 pub mod slerp;

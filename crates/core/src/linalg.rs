@@ -146,7 +146,7 @@ pub fn check_principal(m: &DMat3) -> Result<(), PathError> {
     let scale = norm1_3(m).max(f64::MIN_POSITIVE);
     for (re, im) in eigenvalues3(m) {
         let modulus = re.hypot(im);
-        if im.abs() <= EIGEN_IMAG_REL * scale && re <= 0.0 {
+        if im.abs() <= EIGEN_IMAG_REL * modulus && re <= 0.0 {
             return Err(PathError::NoPrincipalLog {
                 reason: format!("eigenvalue {re:.6} on the closed negative real axis (a rotation of 180° or a reflection)"),
             });

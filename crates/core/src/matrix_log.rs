@@ -14,6 +14,7 @@ use crate::error::PathError;
 use crate::linalg::{check_principal, is_affine, norm1, scaling_norm};
 use crate::matrix_exp::exp_unchecked;
 use crate::matrix_sqrt::sqrt;
+use crate::rotation_stretch::RotationStretch;
 use crate::tolerance::{LOG_MAX_SQRTS, LOG_PADE_RADIUS, LOG_RESIDUAL};
 
 /// Number of Gauss–Legendre nodes of the Padé log ([m/m] with m = 8).
@@ -64,7 +65,10 @@ fn pade_log1p(x: &DMat4) -> DMat4 {
 /// log I = 0 exactly. For an affine A the 3×3 part's eigenvalues are checked first, so
 /// a rotation within [`crate::tolerance::HALF_TURN_MARGIN`] of 180° (whose log is not
 /// unique or not usable) is refused, and the result's bottom row is set to exactly
-/// (0, 0, 0, 0). The result must satisfy ‖exp(X) − A‖₁ ≤ [`LOG_RESIDUAL`]·‖A‖₁.
+/// (0, 0, 0, 0). A rotation of at least [`crate::tolerance::CLOSED_FORM_MIN_ANGLE`]
+/// times a stretch that commutes with it gets the closed form
+/// ln c·nnᵀ + ln a·(I − nnᵀ) + θ·\[n\]× ([`crate::rotation_stretch`]), accurate to
+/// ~1e-15 up to the margin; everything else inverse scaling and squaring. The result must satisfy ‖exp(X) − A‖₁ ≤ [`LOG_RESIDUAL`]·‖A‖₁.
 ///
 /// # Errors
 /// [`PathError::NonFinite`] for a non-finite A; [`PathError::NoPrincipalLog`] when A has
@@ -83,6 +87,9 @@ pub fn log(a: &DMat4) -> Result<DMat4, PathError> {
     let affine = is_affine(a);
     if affine {
         check_principal(&DMat3::from_mat4(*a))?;
+        if let Some(rs) = RotationStretch::of(a) {
+            return checked(rs.log()?, a);
+        }
     }
     let id = DMat4::IDENTITY;
     let mut x = *a;
@@ -104,6 +111,11 @@ pub fn log(a: &DMat4) -> Result<DMat4, PathError> {
         l.z_axis.w = 0.0;
         l.w_axis.w = 0.0;
     }
+    checked(l, a)
+}
+
+/// `l` if it is finite and ‖exp(l) − A‖₁ ≤ [`LOG_RESIDUAL`]·‖A‖₁.
+fn checked(l: DMat4, a: &DMat4) -> Result<DMat4, PathError> {
     if !l.is_finite() {
         return Err(PathError::NonFinite {
             what: "matrix logarithm",
@@ -200,6 +212,81 @@ mod tests {
             assert!(crate::linalg::frobenius3(&(rot - skew(DVec3::Y * 0.3))) < 1e-12);
             assert_eq!(l.row(3), DVec4::ZERO);
         }
+    }
+
+    /// Issue 9, item 1: rotations about generic axes from 178° to just outside the
+    /// half-turn margin have the log θ·[n]× (closed form), to ~1e-15 relative.
+    #[test]
+    fn log_near_half_turn_on_generic_axes() {
+        use crate::test_support::{generic_axes, near_half_turn_angles, rodrigues};
+        let mut worst: f64 = 0.0;
+        for n in generic_axes(64, 9) {
+            for &theta in &near_half_turn_angles() {
+                let t = DVec3::new(3.0, -1.0, 2.0);
+                let a = DMat4::from_mat3_translation(rodrigues(n, theta), t);
+                let l = log(&a).unwrap_or_else(|e| panic!("θ={theta} n={n}: {e}"));
+                let rel =
+                    crate::linalg::frobenius3(&(DMat3::from_mat4(l) - skew(n * theta))) / theta;
+                worst = worst.max(rel);
+                assert_eq!(l.row(3), DVec4::ZERO);
+            }
+        }
+        assert!(worst <= 4e-15, "worst relative log error {worst:e}");
+        // Within the margin: refused, naming the true reason.
+        let n = generic_axes(1, 3)[0];
+        let pi = std::f64::consts::PI;
+        let e = log(&DMat4::from_mat3(rodrigues(n, pi - 0.5e-6))).unwrap_err();
+        assert!(matches!(e, PathError::NoPrincipalLog { .. }), "{e}");
+    }
+
+    /// The translation column of the closed form: log [R t; 0 1] = [θK, V⁻¹t; 0 0] with
+    /// V = I + (1 − cos θ)/θ²·Θ + (θ − sin θ)/θ³·Θ², Θ = θK (the SE(3) left Jacobian).
+    #[test]
+    fn log_translation_is_the_inverse_left_jacobian() {
+        use crate::test_support::{generic_axes, rodrigues};
+        let theta = 179.7f64.to_radians();
+        let n = generic_axes(1, 5)[0];
+        let th = skew(n * theta);
+        let v = DMat3::IDENTITY
+            + th * ((1.0 - theta.cos()) / (theta * theta))
+            + th * th * ((theta - theta.sin()) / (theta * theta * theta));
+        let w = DVec3::new(0.3, -2.0, 1.5);
+        let a = DMat4::from_mat3_translation(rodrigues(n, theta), v * w);
+        let l = log(&a).unwrap();
+        assert!(
+            (l.w_axis.truncate() - w).length() <= 1e-14 * w.length(),
+            "{l:?}"
+        );
+    }
+
+    /// Issue 9, item 4: diag(1e7, 1, 1) times a 170° rotation about x has eigenvalues
+    /// 1e7 and e^{±i·170°}, so a principal log ln(1e7)·e₁e₁ᵀ + θ·[e₁]× (closed form);
+    /// the same spectrum under a similarity V (no commuting stretch) has V·log(D)·V⁻¹.
+    #[test]
+    fn anisotropic_stretch_is_not_a_false_no_principal_log() {
+        let theta = 170f64.to_radians();
+        let d = DMat3::from_rotation_x(theta) * DMat3::from_diagonal(DVec3::new(1e7, 1.0, 1.0));
+        let mut want = skew(DVec3::X * theta);
+        want.x_axis.x = 1e7f64.ln();
+        let l = log(&DMat4::from_mat3(d)).unwrap_or_else(|e| panic!("{e}"));
+        let err = crate::linalg::frobenius3(&(DMat3::from_mat4(l) - want));
+        assert!(err <= 1e-14 * crate::linalg::frobenius3(&want), "{err:e}");
+        // A shear similarity with an exact inverse.
+        let v = DMat3::from_cols(
+            DVec3::X,
+            DVec3::new(0.5, 1.0, 0.0),
+            DVec3::new(0.25, 0.5, 1.0),
+        );
+        let vi = DMat3::from_cols(
+            DVec3::X,
+            DVec3::new(-0.5, 1.0, 0.0),
+            DVec3::new(0.0, -0.5, 1.0),
+        );
+        assert_eq!(v * vi, DMat3::IDENTITY);
+        let l = log(&DMat4::from_mat3(v * d * vi)).unwrap_or_else(|e| panic!("{e}"));
+        let want = v * want * vi;
+        let err = crate::linalg::frobenius3(&(DMat3::from_mat4(l) - want));
+        assert!(err <= 1e-9 * crate::linalg::frobenius3(&want), "{err:e}");
     }
 
     proptest! {

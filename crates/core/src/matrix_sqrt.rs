@@ -10,6 +10,7 @@ use glam::{DMat3, DMat4};
 
 use crate::error::PathError;
 use crate::linalg::{check_principal, is_affine, norm1};
+use crate::rotation_stretch::RotationStretch;
 use crate::tolerance::{SQRT_CONVERGENCE, SQRT_MAX_ITERATIONS, SQRT_RESIDUAL};
 
 /// The principal square root A^½ (the one whose eigenvalues have positive real part).
@@ -17,7 +18,9 @@ use crate::tolerance::{SQRT_CONVERGENCE, SQRT_MAX_ITERATIONS, SQRT_RESIDUAL};
 /// For an affine A (bottom row (0,0,0,1)) the 3×3 part's eigenvalues are checked first
 /// ([`crate::linalg::check_principal`]); the iteration is capped at
 /// [`SQRT_MAX_ITERATIONS`], refuses a singular iterate, and the result must satisfy
-/// ‖Y² − A‖₁ ≤ [`SQRT_RESIDUAL`]·‖A‖₁. sqrt(I) = I exactly.
+/// ‖Y² − A‖₁ ≤ [`SQRT_RESIDUAL`]·‖A‖₁. sqrt(I) = I exactly. A rotation of at least
+/// [`crate::tolerance::CLOSED_FORM_MIN_ANGLE`] times a stretch that commutes with it
+/// gets the closed form R(n, θ/2)·S^½ ([`crate::rotation_stretch`]) instead.
 ///
 /// # Errors
 /// [`PathError::NonFinite`] for a non-finite A; [`PathError::NoPrincipalLog`] when A has
@@ -35,6 +38,9 @@ pub fn sqrt(a: &DMat4) -> Result<DMat4, PathError> {
     }
     if is_affine(a) {
         check_principal(&DMat3::from_mat4(*a))?;
+        if let Some(rs) = RotationStretch::of(a) {
+            return checked(rs.sqrt()?, a);
+        }
     }
     let id = DMat4::IDENTITY;
     let mut m = *a;
@@ -86,6 +92,11 @@ pub fn sqrt(a: &DMat4) -> Result<DMat4, PathError> {
         y.z_axis.w = 0.0;
         y.w_axis.w = 1.0;
     }
+    checked(y, a)
+}
+
+/// `y` if ‖Y² − A‖₁ ≤ [`SQRT_RESIDUAL`]·‖A‖₁.
+fn checked(y: DMat4, a: &DMat4) -> Result<DMat4, PathError> {
     let residual = norm1(&(y * y - *a)) / norm1(a);
     if !(residual <= SQRT_RESIDUAL) {
         return Err(PathError::Residual {
@@ -142,6 +153,28 @@ mod tests {
         let mut nan = DMat4::IDENTITY;
         nan.w_axis.x = f64::NAN;
         assert!(matches!(sqrt(&nan), Err(PathError::NonFinite { .. })));
+    }
+
+    /// Issue 9, item 1: the square root of R(n, θ) is R(n, θ/2) (closed form) for
+    /// generic axes from 178° to just outside the half-turn margin.
+    #[test]
+    fn sqrt_near_half_turn_on_generic_axes() {
+        use crate::test_support::{generic_axes, near_half_turn_angles, rodrigues};
+        let mut worst: f64 = 0.0;
+        for n in generic_axes(64, 11) {
+            for &theta in &near_half_turn_angles() {
+                let t = DVec3::new(-1.0, 4.0, 0.5);
+                let a = DMat4::from_mat3_translation(rodrigues(n, theta), t);
+                let h = sqrt(&a).unwrap_or_else(|e| panic!("θ={theta} n={n}: {e}"));
+                let r = DMat3::from_mat4(h);
+                worst = worst.max(crate::linalg::frobenius3(&(r - rodrigues(n, theta / 2.0))));
+                // [B t′; 0 1]² = [B², (B + I)t′; 0 1]: the translation solves (B + I)t′ = t.
+                let back = (r + DMat3::IDENTITY) * h.w_axis.truncate();
+                assert!((back - t).length() <= 1e-14 * t.length(), "θ={theta}");
+                assert_eq!(h.row(3), DVec4::W);
+            }
+        }
+        assert!(worst <= 4e-15, "worst sqrt error {worst:e}");
     }
 
     proptest! {

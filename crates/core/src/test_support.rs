@@ -33,3 +33,49 @@ pub fn arb_affine() -> impl Strategy<Value = DMat4> {
                 .map(|_| m)
         })
 }
+
+/// \[w\]×, the cross-product matrix (w × x = \[w\]×·x), written independently of glam.
+pub fn skew(w: DVec3) -> DMat3 {
+    DMat3::from_cols(
+        DVec3::new(0.0, w.z, -w.y),
+        DVec3::new(-w.z, 0.0, w.x),
+        DVec3::new(w.y, -w.x, 0.0),
+    )
+}
+
+/// Rodrigues' formula R(n, θ) = I + sin θ·K + (1 − cos θ)·K², K = \[n\]× (n unit).
+pub fn rodrigues(n: DVec3, theta: f64) -> DMat3 {
+    let k = skew(n);
+    DMat3::IDENTITY + k * theta.sin() + k * k * (1.0 - theta.cos())
+}
+
+/// Unit axes from a fixed-seed generator (PCG-style LCG), none near x, y or z.
+pub fn generic_axes(count: usize, seed: u64) -> Vec<DVec3> {
+    let mut state = seed;
+    let mut next = move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((state >> 11) as f64) / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    let mut axes = Vec::with_capacity(count);
+    while axes.len() < count {
+        let v = DVec3::new(next(), next(), next());
+        let Some(n) = v.try_normalize() else { continue };
+        if n.abs().max_element() < 0.95 && n.abs().min_element() > 0.05 {
+            axes.push(n);
+        }
+    }
+    axes
+}
+
+/// The sweep of issue 9: 178° to 180° − 2·HALF_TURN_MARGIN, dense near 180°.
+pub fn near_half_turn_angles() -> Vec<f64> {
+    let pi = std::f64::consts::PI;
+    let mut a: Vec<f64> = [178.0, 178.5, 179.0, 179.5, 179.9, 179.99, 179.999, 179.9999]
+        .iter()
+        .map(|d: &f64| d.to_radians())
+        .collect();
+    a.extend([1e-4, 1e-5, 3e-6, 2e-6].iter().map(|m| pi - m));
+    a
+}

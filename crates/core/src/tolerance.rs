@@ -28,10 +28,25 @@ pub const SINGULAR_REL_DET: f64 = 1e-12;
 /// rad rounding already moves the log by ~1e-10; at exactly π the log is not unique.
 pub const HALF_TURN_MARGIN: f64 = 1e-6;
 
-/// Relative size below which an eigenvalue's imaginary part counts as zero in the
-/// principal-log test (a double eigenvalue −1 of a half turn comes out of the cubic as a
-/// pair −1 ± i·√ε·…, ~1e-8).
+/// Size relative to the eigenvalue's modulus |λ| below which its imaginary part counts
+/// as zero in the principal-log test (a double eigenvalue −1 of a half turn comes out
+/// of the cubic as a pair −1 ± i·√ε·…, ~1e-8). Relative to |λ|, not to ‖M‖: a stretch
+/// of 1e7 along one axis must not make the unit pair e^{±i·170°} of the other two
+/// count as real.
 pub const EIGEN_IMAG_REL: f64 = 1e-7;
+
+/// Smallest rotation angle (radians, 150°) at which the principal log and square root of
+/// a rotation times a commuting stretch are taken in closed form
+/// ([`crate::rotation_stretch`]) instead of by Denman–Beavers: below it the iteration is
+/// at its floor (relative log error ≤ 7e-15 up to 160° on generic axes, measured), above
+/// it the error grows like 1/(π − θ)² (6e-14 at 170°, 3e-11 at 178°, failure from 179°).
+/// Every shipped scene's `alexa` keys turn less (≤ 120°), so their paths keep their bits.
+pub const CLOSED_FORM_MIN_ANGLE: f64 = 150.0 * std::f64::consts::PI / 180.0;
+
+/// Largest ‖S − (a·(I − nnᵀ) + c·nnᵀ)‖_F / ‖S‖_F at which a polar stretch S counts as
+/// commuting with its rotation about n (64 ε): projecting S onto that form then moves the
+/// matrix by no more than its own rounding does.
+pub const STRETCH_COMMUTE_REL: f64 = 64.0 * f64::EPSILON;
 
 /// Iteration cap of the Denman–Beavers square root: with determinant scaling it
 /// converges in ≲ 10 steps for any matrix with a principal root that f64 can

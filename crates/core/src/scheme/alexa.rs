@@ -59,3 +59,35 @@ pub(crate) fn set_affine_row(m: &mut DMat4) {
     m.w_axis.w = 1.0;
     debug_assert!(m.row(3) == DVec4::W);
 }
+
+#[cfg(test)]
+mod tests {
+    use glam::{DMat3, DVec3};
+
+    use crate::path::{CameraPath, Key};
+    use crate::scheme::Scheme;
+    use crate::test_support::generic_axes;
+
+    /// Issue 9, item 1: cameras facing world +z (a turn near 180°) with their eyes
+    /// jittered by a few hundredths are accepted, and the `alexa` path between two of
+    /// them is rigid (RᵀR = I) to ~1e-14 at every sample.
+    #[test]
+    fn cameras_facing_plus_z_are_accepted_and_rigid() {
+        let jitter = generic_axes(40, 21);
+        let mut worst: f64 = 0.0;
+        for pair in jitter.chunks(2) {
+            let key = |time: f64, j: DVec3| {
+                let eye = DVec3::new(0.0, 0.5, -8.0) + j * 0.04;
+                Key::look_at(time, eye, DVec3::ZERO, DVec3::Y, 40.0)
+            };
+            let path = CameraPath::new(Scheme::Alexa, vec![key(0.0, pair[0]), key(1.0, pair[1])])
+                .unwrap_or_else(|e| panic!("{pair:?}: {e}"));
+            for i in 1..64 {
+                let r = DMat3::from_mat4(path.world_from_camera(i as f64 / 64.0));
+                let d = r.transpose() * r - DMat3::IDENTITY;
+                worst = worst.max(crate::linalg::frobenius3(&d));
+            }
+        }
+        assert!(worst <= 1e-14, "‖RᵀR − I‖ up to {worst:e}");
+    }
+}
