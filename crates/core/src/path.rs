@@ -131,6 +131,23 @@ fn key_matrix(k: &Key, scheme: Scheme) -> Result<DMat4, PathError> {
     Ok(m)
 }
 
+/// s = (t − t₀)/(t₁ − t₀) clamped to [0, 1], for t₀ ≤ t ≤ t₁ finite. When the span
+/// overflows (keys near ±f64::MAX) all three are halved first (exact: no subnormals at
+/// that size), so s stays the true ratio and never NaN.
+pub(crate) fn local_parameter(t: f64, t0: f64, t1: f64) -> f64 {
+    let span = t1 - t0;
+    let s = if span.is_finite() {
+        (t - t0) / span
+    } else {
+        (0.5 * t - 0.5 * t0) / (0.5 * t1 - 0.5 * t0)
+    };
+    if s >= 0.0 {
+        s.min(1.0)
+    } else {
+        0.0
+    }
+}
+
 impl CameraPath {
     /// Validate keys and build the path (all validation happens here).
     ///
@@ -298,7 +315,7 @@ impl CameraPath {
         }
         let i = self.keys.partition_point(|k| k.time <= t) - 1;
         let (t0, t1) = (self.keys[i].time, self.keys[i + 1].time);
-        (i, ((t - t0) / (t1 - t0)).clamp(0.0, 1.0))
+        (i, local_parameter(t, t0, t1))
     }
 
     /// The camera at time `t`: the scheme's matrix and fov lerped in s.
@@ -352,6 +369,32 @@ impl CameraPath {
 mod tests {
     use super::*;
     use glam::DVec3;
+
+    /// Issue 9, item 3: keys at ±1e308 (span 2e308 overflows) and at ±f64::MAX: the
+    /// local parameter is (t − t₀)/(t₁ − t₀) (closed form, in halves), never NaN, and
+    /// a matrix-lerp between translations 0 and 8 is at 8·s.
+    #[test]
+    fn key_times_near_the_f64_limits() {
+        for (t0, t1) in [(-1e308, 1e308), (-f64::MAX, f64::MAX), (1e308, f64::MAX)] {
+            let key = |time: f64, x: f64| Key {
+                time,
+                pose: Pose::Matrix(DMat4::from_translation(DVec3::new(x, 0.0, 0.0))),
+                fov_deg: 40.0,
+            };
+            let path =
+                CameraPath::new(Scheme::MatrixLerp, vec![key(t0, 0.0), key(t1, 8.0)]).unwrap();
+            for w in [0.0, 0.125, 0.25, 0.5, 0.75, 1.0] {
+                let t = t0 * (1.0 - w) + t1 * w;
+                let (_, s) = path.segment(t);
+                assert!((s - w).abs() <= 1e-15, "[{t0:e}, {t1:e}] w={w}: s={s}");
+                let m = path.world_from_camera(t);
+                assert!(m.is_finite(), "{m:?}");
+                assert!((m.w_axis.x - 8.0 * w).abs() <= 1e-14, "w={w}: {m:?}");
+                let table = crate::CameraTable::uniform(&path, t0, t1, 5);
+                assert!((table.fraction(t) - w).abs() <= 1e-15, "table w={w}");
+            }
+        }
+    }
 
     #[test]
     fn key_trs_is_decompose_of_the_key_matrices() {

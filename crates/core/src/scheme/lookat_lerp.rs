@@ -33,12 +33,78 @@ fn sin_up_view(l: &LookAt) -> f64 {
     }
 }
 
+/// Minimum of `f` on [lo, hi] by golden-section search (60 steps: the bracket shrinks
+/// by 0.618⁶⁰ ≈ 3e-13 of its width).
+fn golden_min(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..60 {
+        let m1 = hi - g * (hi - lo);
+        let m2 = lo + g * (hi - lo);
+        if f(m1) < f(m2) {
+            hi = m2;
+        } else {
+            lo = m1;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// The local minima in (0, 1) of q(s) = |c(s)|², c(s) = d(s) × up(s) = A + B·s + C·s²
+/// (d and up lerp linearly): q′(s)/2 = c·c′ is the cubic
+/// A·B + (B·B + 2A·C)·s + 3B·C·s² + 2C·C·s³. Its turning points (the roots of the
+/// quadratic q″) split [0, 1] into pieces where q′ is monotone; a piece where q′ goes
+/// from − to + holds one minimum, found by bisection.
+fn cross_minima(a: &LookAt, b: &LookAt) -> Vec<f64> {
+    let (d0, d1) = (a.look - a.eye, b.look - b.eye);
+    let (dd, du) = (d1 - d0, b.up - a.up);
+    let ca = d0.cross(a.up);
+    let cb = d0.cross(du) + dd.cross(a.up);
+    let cc = dd.cross(du);
+    let k = [
+        ca.dot(cb),
+        cb.dot(cb) + 2.0 * ca.dot(cc),
+        3.0 * cb.dot(cc),
+        2.0 * cc.dot(cc),
+    ];
+    let dq = |s: f64| k[0] + s * (k[1] + s * (k[2] + s * k[3]));
+    // q″/2 = k1 + 2·k2·s + 3·k3·s².
+    let (qa, qb, qc) = (3.0 * k[3], 2.0 * k[2], k[1]);
+    let mut cuts = vec![0.0, 1.0];
+    let disc = qb * qb - 4.0 * qa * qc;
+    if qa != 0.0 && disc >= 0.0 {
+        let r = disc.sqrt();
+        cuts.extend([(-qb - r) / (2.0 * qa), (-qb + r) / (2.0 * qa)]);
+    } else if qa == 0.0 && qb != 0.0 {
+        cuts.push(-qc / qb);
+    }
+    cuts.retain(|s| s.is_finite() && (0.0..=1.0).contains(s));
+    cuts.sort_by(f64::total_cmp);
+    let mut minima = Vec::new();
+    for w in cuts.windows(2) {
+        let (mut lo, mut hi) = (w[0], w[1]);
+        if !(dq(lo) < 0.0 && dq(hi) > 0.0) {
+            continue;
+        }
+        for _ in 0..80 {
+            let mid = 0.5 * (lo + hi);
+            if dq(mid) < 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        minima.push(0.5 * (lo + hi));
+    }
+    minima
+}
+
 impl LookAtLerp {
     /// The segment from A to B, checked so that every s ∈ [0, 1] gives a valid LookAt.
     ///
     /// |look − eye| is linear in s, so its minimum is found in closed form; sin∠(d, up)
-    /// is sampled at 65 values of s and its smallest sample refined by golden-section
-    /// search on the neighbouring interval.
+    /// is sampled at 65 values of s, and every local minimum of the samples and every
+    /// local minimum of |d × up|² (a quartic in s, from its cubic derivative) is refined
+    /// by golden-section search: a degeneracy between samples is refused too.
     ///
     /// # Errors
     /// [`PathError::EyeEqualsLook`] when eye(s) meets look(s) inside the segment;
@@ -57,31 +123,30 @@ impl LookAtLerp {
             }
         }
         let f = |s: f64| sin_up_view(&LookAt::lerp(a, b, s));
-        let mut best = (f(0.0), 0usize);
-        for j in 0..=CHECK_SAMPLES {
-            let s = j as f64 / CHECK_SAMPLES as f64;
-            check(s)?;
-            let v = f(s);
-            if v < best.0 {
-                best = (v, j);
-            }
-        }
+        let samples: Vec<f64> = (0..=CHECK_SAMPLES)
+            .map(|j| {
+                let s = j as f64 / CHECK_SAMPLES as f64;
+                check(s).map(|_| f(s))
+            })
+            .collect::<Result<_, _>>()?;
         let h = 1.0 / CHECK_SAMPLES as f64;
-        let (mut lo, mut hi) = (
-            ((best.1 as f64) - 1.0).max(0.0) * h,
-            ((best.1 as f64) + 1.0).min(CHECK_SAMPLES as f64) * h,
-        );
-        let g = 0.5 * (5f64.sqrt() - 1.0);
-        for _ in 0..60 {
-            let m1 = hi - g * (hi - lo);
-            let m2 = lo + g * (hi - lo);
-            if f(m1) < f(m2) {
-                hi = m2;
-            } else {
-                lo = m1;
-            }
+        // Every local minimum of the samples, refined on its two neighbouring intervals,
+        // and every local minimum of |d × up|² (closed form: a quartic in s), refined
+        // on the interval around it: a degeneracy between samples is one of these.
+        let mut brackets: Vec<(f64, f64)> = (0..=CHECK_SAMPLES)
+            .filter(|&j| {
+                (j == 0 || samples[j] <= samples[j - 1])
+                    && (j == CHECK_SAMPLES || samples[j] <= samples[j + 1])
+            })
+            .map(|j| ((j as f64 - 1.0).max(0.0) * h, ((j + 1) as f64 * h).min(1.0)))
+            .collect();
+        for s in cross_minima(a, b) {
+            check(s)?;
+            brackets.push(((s - h).max(0.0), (s + h).min(1.0)));
         }
-        check(0.5 * (lo + hi))?;
+        for (lo, hi) in brackets {
+            check(golden_min(&f, lo, hi))?;
+        }
         Ok(seg)
     }
 
@@ -101,6 +166,54 @@ impl LookAtLerp {
                 let k = if s < 0.5 { &self.a } else { &self.b };
                 k.world_from_camera().unwrap_or(DMat4::IDENTITY)
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec3;
+
+    use super::*;
+
+    /// A segment with d(s) = d₀ + s·Δd, up(s) = k·d(s) + (s − s₁)·x (both lerps), so
+    /// d × up = (s − s₁)·(d × x) vanishes at s₁ only, where d(s₁) ⊥ x turns up fast
+    /// (slope ~1/s₁); at s = 0, d₀ ≈ x makes the sampled sine tiny (≈ 5e-4), the
+    /// smallest of the check samples, far from s₁.
+    fn segment_parallel_at(s1: f64) -> (LookAt, LookAt) {
+        let eps = 1e-3;
+        let d0 = DVec3::new(1.0, eps, 0.0);
+        let dd = DVec3::new(-1.0 / s1, 0.0, 1.0 / s1);
+        let k = -s1;
+        let eye = DVec3::new(1.0, 2.0, 3.0);
+        let key = |s: f64| {
+            let d = d0 + dd * s;
+            LookAt {
+                eye,
+                look: eye + d,
+                up: d * k + DVec3::X * (s - s1),
+            }
+        };
+        (key(0.0), key(1.0))
+    }
+
+    /// Issue 9, item 2: up(s) ∥ d(s) between two of the 65 check samples (s₁ = 10.5/64,
+    /// and a generic 37.3/64), with the smallest sampled angle at s = 0: refused.
+    #[test]
+    fn degeneracy_between_check_samples_is_refused() {
+        for s1 in [10.5 / 64.0, 37.3 / 64.0] {
+            let (a, b) = segment_parallel_at(s1);
+            assert!(a.world_from_camera().is_ok() && b.world_from_camera().is_ok());
+            // By hand: at s₁ the lerped up is parallel to the lerped view.
+            let mid = LookAt::lerp(&a, &b, s1);
+            let d = mid.look - mid.eye;
+            let sin = d.cross(mid.up).length() / (d.length() * mid.up.length());
+            assert!(sin <= 1e-12, "s₁={s1}: {sin:e}");
+            let r = LookAtLerp::new(&a, &b);
+            assert!(
+                matches!(r, Err(PathError::UpParallelToView { .. })),
+                "s₁={s1}: {r:?}"
+            );
         }
     }
 }

@@ -291,7 +291,7 @@ impl CameraTable {
         if span > 0.0 {
             cuts.extend(
                 path.key_times_in(open, close)
-                    .map(|t| ((t - open) / span).clamp(0.0, 1.0)),
+                    .map(|t| crate::path::local_parameter(t, open, close)),
             );
         }
         cuts.sort_by(f64::total_cmp);

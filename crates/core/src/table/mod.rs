@@ -103,13 +103,9 @@ impl CameraTable {
 
     /// The shutter fraction x = clamp((t − open)/(close − open), 0, 1); 0 for an empty
     /// shutter or a NaN t.
+    /// A shutter whose span overflows (ends near ±f64::MAX) is measured in halves.
     pub fn fraction(&self, t: f64) -> f64 {
-        let x = (t - self.open) / (self.close - self.open);
-        if x >= 0.0 {
-            x.min(1.0)
-        } else {
-            0.0
-        }
+        crate::path::local_parameter(t, self.open, self.close)
     }
 
     /// The entry nearest in time: i = floor(x·(N−1) + ½), clamped to N − 1 (the lab's
