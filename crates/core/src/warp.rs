@@ -70,8 +70,9 @@ impl TimeWarp {
     }
 
     /// Apply the warp: u is clamped to [0, 1] (NaN counts as 0), w(0) = 0 and
-    /// w(1) = 1 exactly. An invalid bias is clamped into [1e-6, 1 − 1e-6] so the result
-    /// is never NaN (validate first to refuse it instead).
+    /// w(1) = 1 exactly; a valid bias gives w(½) = b for every b ∈ (0, 1). An invalid
+    /// bias is clamped into [1e-6, 1 − 1e-6] so the result is never NaN (validate first
+    /// to refuse it instead).
     pub fn apply(&self, u: f64) -> f64 {
         let u = if u >= 0.0 { u.min(1.0) } else { 0.0 };
         match *self {
@@ -102,11 +103,15 @@ impl FromStr for TimeWarp {
 }
 
 /// The exponent k = ln b / ln ½ of Schlick's bias w(u) = u^k, shared with the shader
-/// (which evaluates `pow(u, k)` in f32). An invalid bias is clamped into
-/// [1e-6, 1 − 1e-6] (NaN counts as ½), so k is finite and positive.
+/// (which evaluates `pow(u, k)` in f32). Every valid b ∈ (0, 1) is honoured exactly, so
+/// w(½) = b (k runs from ~1e-16 for b just below 1 to 1074 for the smallest
+/// subnormal); only an invalid bias is clamped into [1e-6, 1 − 1e-6] (NaN counts as
+/// ½), so k is always finite and positive.
 pub fn bias_exponent(b: f64) -> f64 {
     let b = if b.is_nan() {
         0.5
+    } else if b > 0.0 && b < 1.0 {
+        b
     } else {
         b.clamp(1e-6, 1.0 - 1e-6)
     };
@@ -215,6 +220,33 @@ mod tests {
         assert!(TimeWarp::Bias(0.8).apply(u) > u);
         assert!(TimeWarp::Bias(0.2).apply(u) < u);
         assert!((TimeWarp::Bias(0.5).apply(u) - u).abs() < 1e-15);
+    }
+
+    /// Issue 9, item 7: w(½) = b for every accepted b, down to the smallest subnormal
+    /// and up to the largest f64 below 1 (Schlick's defining property).
+    #[test]
+    fn bias_is_honoured_for_every_accepted_b() {
+        for b in [
+            0.3,
+            1e-6,
+            5e-7,
+            1e-12,
+            1e-100,
+            1e-300,
+            f64::MIN_POSITIVE,
+            1.0 - 1e-6,
+            1.0 - 1e-9,
+            1.0 - f64::EPSILON,
+        ] {
+            let w = TimeWarp::bias(b).unwrap();
+            let half = w.apply(0.5);
+            assert!((half - b).abs() <= 1e-12 * b, "b={b:e}: w(½)={half:e}");
+            assert_eq!(w.apply(0.0), 0.0);
+            assert_eq!(w.apply(1.0), 1.0);
+        }
+        // The smallest subnormal: k = 1074, w(½) = 2⁻¹⁰⁷⁴ exactly.
+        let tiny = f64::from_bits(1);
+        assert_eq!(TimeWarp::bias(tiny).unwrap().apply(0.5), tiny);
     }
 
     #[test]
