@@ -9,7 +9,7 @@
 use glam::{DMat3, DMat4, DQuat, DVec3};
 
 use crate::error::PathError;
-use crate::linalg::{frobenius3, is_affine};
+use crate::linalg::{frobenius3, is_affine, range_scale3};
 use crate::slerp::canonical;
 use crate::tolerance::{POLAR_CONVERGENCE, POLAR_MAX_ITERATIONS, POLAR_RESIDUAL, SINGULAR_REL_DET};
 
@@ -41,13 +41,20 @@ impl Trs {
 /// # Errors
 /// [`PathError::Singular`] when |det| ≤ [`SINGULAR_REL_DET`]·|c₀||c₁||c₂| (Hadamard);
 /// [`PathError::Reflection`] for det < 0 when `need_rotation`.
+///
+/// The test is scale-free and runs on m·2ᵏ ([`range_scale3`]), so uniform scales of
+/// 1e±103 (whose det over- or underflows) are measured exactly; the det reported is
+/// the original's (it may be ±∞ or 0 then).
 pub fn check_linear(m: &DMat3, need_rotation: bool) -> Result<f64, PathError> {
-    let det = m.determinant();
-    let hadamard = m.x_axis.length() * m.y_axis.length() * m.z_axis.length();
-    if !(det.abs() > SINGULAR_REL_DET * hadamard) {
+    let k = range_scale3(m);
+    let ms = *m * k;
+    let det_s = ms.determinant();
+    let det = det_s / (k * k * k);
+    let hadamard = ms.x_axis.length() * ms.y_axis.length() * ms.z_axis.length();
+    if !(det_s.abs() > SINGULAR_REL_DET * hadamard) {
         return Err(PathError::Singular { det });
     }
-    if need_rotation && det < 0.0 {
+    if need_rotation && det_s < 0.0 {
         return Err(PathError::Reflection { det });
     }
     Ok(det)
@@ -60,7 +67,8 @@ pub fn check_linear(m: &DMat3, need_rotation: bool) -> Result<f64, PathError> {
 /// [`PathError::NotConverged`] past [`POLAR_MAX_ITERATIONS`].
 pub fn polar_rotation(m: &DMat3) -> Result<DMat3, PathError> {
     check_linear(m, true)?;
-    let mut x = *m;
+    // R is scale-invariant: iterate on m·2ᵏ, in range (exact; 2ᵏ = 1 for most keys).
+    let mut x = *m * range_scale3(m);
     let mut scaled = true;
     for _ in 0..POLAR_MAX_ITERATIONS {
         let inv_t = x.inverse().transpose();

@@ -4,6 +4,34 @@ use glam::{DMat3, DMat4, DVec3, DVec4};
 
 use crate::error::PathError;
 
+/// |v| without overflow or underflow: v.length() whenever |v|² is a normal f64 (so bit
+/// for bit glam's value there), else m·|v/m| with m the largest |component| (the
+/// scaling of LAPACK's `dnrm2`). 1e-160 and 1e160 components keep their length.
+pub fn length3(v: DVec3) -> f64 {
+    let l2 = v.length_squared();
+    if l2.is_finite() && l2 >= f64::MIN_POSITIVE {
+        return l2.sqrt();
+    }
+    let m = v.abs().max_element();
+    if !(m > 0.0 && m.is_finite()) {
+        return m;
+    }
+    m * (v / m).length()
+}
+
+/// The power of two 2ᵏ that brings the largest |entry| of a 3×3 into [2⁻³⁰⁰, 2³⁰⁰]
+/// (1 when it is there already, or zero or not finite): scaling by it is exact, so
+/// determinants, inverses and the polar iteration of the scaled matrix are the
+/// original's times known powers of two, bit for bit, without overflow (|det| of a
+/// uniform scale 1e103 is 1e309) or underflow.
+pub fn range_scale3(m: &DMat3) -> f64 {
+    let mx = m.abs().to_cols_array().into_iter().fold(0.0, f64::max);
+    if !(mx > 0.0 && mx.is_finite()) || (2f64.powi(-300)..=2f64.powi(300)).contains(&mx) {
+        return 1.0;
+    }
+    2f64.powi((-mx.log2().round() as i32).clamp(-1000, 1000))
+}
+
 /// Matrix 1-norm of a 4×4 (largest column absolute sum).
 pub fn norm1(m: &DMat4) -> f64 {
     (0..4)
@@ -143,6 +171,9 @@ pub fn eigenvalues3(m: &DMat3) -> [Eigen; 3] {
 /// [`PathError::NoPrincipalLog`] naming the eigenvalue.
 pub fn check_principal(m: &DMat3) -> Result<(), PathError> {
     use crate::tolerance::{EIGEN_IMAG_REL, HALF_TURN_MARGIN};
+    // Eigenvalues scale with m and their arguments do not: an exact power-of-two
+    // scaling keeps the cubic's coefficients finite.
+    let m = &(*m * range_scale3(m));
     let scale = norm1_3(m).max(f64::MIN_POSITIVE);
     for (re, im) in eigenvalues3(m) {
         let modulus = re.hypot(im);

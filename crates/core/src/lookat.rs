@@ -3,6 +3,7 @@
 use glam::{DMat4, DVec3, DVec4};
 
 use crate::error::PathError;
+use crate::linalg::length3;
 use crate::tolerance::{EYE_LOOK_MIN_REL, UP_VIEW_MIN_SIN};
 
 /// A camera pose given as eye, look (a point on the view axis) and up.
@@ -24,7 +25,8 @@ impl LookAt {
     /// [`PathError::NonFinite`] for a non-finite field; [`PathError::EyeEqualsLook`] when
     /// |look − eye| ≤ [`EYE_LOOK_MIN_REL`]·max(|eye|, |look|) (so exactly equal, too);
     /// [`PathError::UpParallelToView`] when up is zero or sin∠(d, up) ≤
-    /// [`UP_VIEW_MIN_SIN`].
+    /// [`UP_VIEW_MIN_SIN`]. Lengths are measured without over- or underflow
+    /// ([`length3`]): up vectors of 1e-160 or 1e160 and eyes at 1e160 are valid.
     pub fn world_from_camera(&self) -> Result<DMat4, PathError> {
         if !(self.eye.is_finite() && self.look.is_finite() && self.up.is_finite()) {
             return Err(PathError::NonFinite {
@@ -32,13 +34,19 @@ impl LookAt {
             });
         }
         let d = self.look - self.eye;
-        let dl = d.length();
-        let scale = self.eye.length().max(self.look.length());
+        let d = if d.is_finite() {
+            d
+        } else {
+            // eye and look near ±f64::MAX: the same direction, in halves.
+            self.look * 0.5 - self.eye * 0.5
+        };
+        let dl = length3(d);
+        let scale = length3(self.eye).max(length3(self.look));
         if !(dl > EYE_LOOK_MIN_REL * scale) || dl == 0.0 {
             return Err(PathError::EyeEqualsLook);
         }
         let d = d / dl;
-        let ul = self.up.length();
+        let ul = length3(self.up);
         if !(ul > 0.0) {
             return Err(PathError::UpParallelToView { sin_angle: 0.0 });
         }
@@ -61,11 +69,34 @@ impl LookAt {
     /// up = second column. For a rigid matrix, world_from_camera of the result gives it
     /// back (to roundoff); scale and shear are dropped.
     pub fn from_world_from_camera(m: &DMat4) -> LookAt {
+        Self::from_world_from_camera_at(m, 1.0)
+    }
+
+    /// As [`LookAt::from_world_from_camera`], with the look point `distance` along the
+    /// view: look = eye − distance·ẑ, ẑ = third column / its length ([`length3`]; the
+    /// factor is exactly `distance` for a unit column). A camera 1e9 from the origin
+    /// needs a look point about as far (e.g. the power of two ≥ |eye|), else rounding
+    /// eye − ẑ turns the view by ~ε·|eye| and past 1e9 makes look = eye.
+    pub fn from_world_from_camera_at(m: &DMat4, distance: f64) -> LookAt {
         let eye = m.w_axis.truncate();
+        let z = m.z_axis.truncate();
         LookAt {
             eye,
-            look: eye - m.z_axis.truncate(),
+            look: eye - z * (distance / length3(z)),
             up: m.y_axis.truncate(),
+        }
+    }
+
+    /// The look distance for matrix keys at `eyes`: the smallest power of two ≥ every
+    /// |eye| and ≥ 1, so that look − eye keeps the view to ~ε however far the keys
+    /// are, and a lerp of two matrix keys at one distance turns as at distance 1
+    /// (look(s) − eye(s) is the lerp of the two view vectors).
+    pub fn look_distance_for(eyes: impl IntoIterator<Item = DVec3>) -> f64 {
+        let far = eyes.into_iter().map(length3).fold(1.0, f64::max);
+        if far.is_finite() && far > 1.0 {
+            2f64.powi((far.log2().ceil() as i32).min(1023))
+        } else {
+            1.0
         }
     }
 
@@ -133,6 +164,50 @@ mod tests {
         }
         .world_from_camera();
         assert!(matches!(r, Err(PathError::NonFinite { .. })));
+    }
+
+    /// Issue 9, item 5: up vectors of 1e-160 and 1e160 give the frame of up = y
+    /// exactly (same direction), and an eye at ~1e160 looking back toward the origin
+    /// gets d = −eye/|eye| (by hand: eye = 1e160·(1, 2, −2), |eye| = 3e160).
+    #[test]
+    fn lengths_at_the_edges_of_f64() {
+        let eye = DVec3::new(0.0, 0.0, 5.0);
+        let want = LookAt {
+            eye,
+            look: DVec3::ZERO,
+            up: DVec3::Y,
+        }
+        .world_from_camera()
+        .unwrap();
+        for k in [1e-160, 1e-300, 1e160, 1e300] {
+            let m = LookAt {
+                eye,
+                look: DVec3::ZERO,
+                up: DVec3::Y * k,
+            }
+            .world_from_camera()
+            .unwrap_or_else(|e| panic!("up ×{k:e}: {e}"));
+            assert_eq!(m, want, "up ×{k:e}");
+        }
+        let eye = DVec3::new(1e160, 2e160, -2e160);
+        let m = LookAt {
+            eye,
+            look: eye * 0.5,
+            up: DVec3::Z,
+        }
+        .world_from_camera()
+        .unwrap();
+        let d = -m.z_axis.truncate();
+        let want_d = DVec3::new(-1.0, -2.0, 2.0) / 3.0;
+        assert!((d - want_d).length() <= 4e-16, "{d}");
+        let m = LookAt {
+            eye: DVec3::splat(-1e308),
+            look: DVec3::splat(1e308),
+            up: DVec3::Z,
+        }
+        .world_from_camera()
+        .unwrap();
+        assert!((-m.z_axis.truncate() - DVec3::ONE / 3f64.sqrt()).length() <= 4e-16);
     }
 
     #[test]

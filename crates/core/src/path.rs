@@ -181,12 +181,18 @@ impl CameraPath {
                 .at_key(i));
             }
         }
+        let look_distance = LookAt::look_distance_for(
+            keys.iter()
+                .zip(&matrices)
+                .filter(|(k, _)| matches!(k.pose, Pose::Matrix(_)))
+                .map(|(_, m)| m.w_axis.truncate()),
+        );
         let lookats: Vec<LookAt> = keys
             .iter()
             .zip(&matrices)
             .map(|(k, m)| match k.pose {
                 Pose::LookAt(l) => l,
-                Pose::Matrix(_) => LookAt::from_world_from_camera(m),
+                Pose::Matrix(_) => LookAt::from_world_from_camera_at(m, look_distance),
             })
             .collect();
         let mut at_keys = matrices.clone();
@@ -276,7 +282,9 @@ impl CameraPath {
 
     /// The LookAt form each key is lerped in by `lookat-lerp`: LookAt keys as given
     /// (their look distance matters to the lerp), matrix keys by
-    /// [`LookAt::from_world_from_camera`]. A renderer that mirrors exact `lookat-lerp`
+    /// [`LookAt::from_world_from_camera_at`] with one look distance for the path,
+    /// [`LookAt::look_distance_for`] their eyes (1 within unit distance of the
+    /// origin). A renderer that mirrors exact `lookat-lerp`
     /// must lerp these, not the LookAt forms of [`CameraPath::key_matrices`].
     pub fn key_lookats(&self) -> &[LookAt] {
         &self.lookats
@@ -392,6 +400,74 @@ mod tests {
                 assert!((m.w_axis.x - 8.0 * w).abs() <= 1e-14, "w={w}: {m:?}");
                 let table = crate::CameraTable::uniform(&path, t0, t1, 5);
                 assert!((table.fraction(t) - w).abs() <= 1e-15, "table w={w}");
+            }
+        }
+    }
+
+    /// Issue 9, item 5: keys with a uniform scale of 1e±103 (|det| 1e±309 over- or
+    /// underflows) are valid under every scheme that keeps scale, and the path samples
+    /// finitely with the scale kept: at the keys the 3×3 part is k·R (by hand).
+    #[test]
+    fn uniform_scales_near_the_f64_limits() {
+        for k in [1e103, 1e-103, 1e150, 1e-150] {
+            let key = |time: f64, angle: f64, x: f64| Key {
+                time,
+                pose: Pose::Matrix(DMat4::from_mat3_translation(
+                    DMat3::from_rotation_y(angle) * k,
+                    DVec3::new(x, 1.0, 2.0),
+                )),
+                fov_deg: 40.0,
+            };
+            for scheme in Scheme::ALL {
+                let path = CameraPath::new(scheme, vec![key(0.0, 0.3, 0.0), key(1.0, 0.9, 4.0)])
+                    .unwrap_or_else(|e| panic!("scale {k:e}, {scheme}: {e}"));
+                for i in 0..=16 {
+                    let m = path.world_from_camera(i as f64 / 16.0);
+                    assert!(m.is_finite(), "scale {k:e}, {scheme}: {m:?}");
+                }
+                if scheme != Scheme::LookAtLerp {
+                    let m = DMat3::from_mat4(path.world_from_camera(1.0)) * (1.0 / k);
+                    let want = DMat3::from_rotation_y(0.9);
+                    assert!(crate::linalg::frobenius3(&(m - want)) < 1e-12, "{scheme}");
+                }
+            }
+        }
+    }
+
+    /// Issue 9, item 6: matrix keys 1e7 to 1e12 from the origin under `lookat-lerp`
+    /// keep their orientation (at the keys: the key's rotation; between them: the
+    /// LookAt of the lerped view −((1−s)·z₀ + s·z₁) and up (1−s)·y₀ + s·y₁, by hand) to
+    /// ~1e-15, however far.
+    #[test]
+    fn far_matrix_keys_under_lookat_lerp() {
+        let (r0, r1) = (DMat3::from_rotation_y(0.4), DMat3::from_rotation_x(-0.3));
+        for far in [1e7, 1e9, 1e10, 1e12] {
+            let t = DVec3::new(1.0, -0.5, 0.3) * far;
+            let key = |time: f64, r: DMat3, dt: DVec3| Key {
+                time,
+                pose: Pose::Matrix(DMat4::from_mat3_translation(r, t + dt)),
+                fov_deg: 40.0,
+            };
+            let path = CameraPath::new(
+                Scheme::LookAtLerp,
+                vec![
+                    key(0.0, r0, DVec3::ZERO),
+                    key(1.0, r1, DVec3::new(2.0, 0.0, 1.0)),
+                ],
+            )
+            .unwrap_or_else(|e| panic!("{far:e}: {e}"));
+            for (time, r) in [(0.0, r0), (1.0, r1)] {
+                let got = DMat3::from_mat4(path.world_from_camera(time));
+                assert!(crate::linalg::frobenius3(&(got - r)) <= 2e-15, "{far:e}");
+            }
+            for s in [0.25, 0.5, 0.75] {
+                let d = -(r0.z_axis * (1.0 - s) + r1.z_axis * s).normalize();
+                let up = r0.y_axis * (1.0 - s) + r1.y_axis * s;
+                let right = d.cross(up).normalize();
+                let want = DMat3::from_cols(right, right.cross(d), -d);
+                let got = DMat3::from_mat4(path.world_from_camera(s));
+                let err = crate::linalg::frobenius3(&(got - want));
+                assert!(err <= 4e-15, "{far:e} s={s}: {err:e}");
             }
         }
     }

@@ -19,7 +19,7 @@ use glam::{DMat3, DMat4, DVec3};
 
 use crate::decompose::decompose;
 use crate::error::PathError;
-use crate::linalg::frobenius3;
+use crate::linalg::{frobenius3, range_scale3};
 use crate::tolerance::{CLOSED_FORM_MIN_ANGLE, HALF_TURN_MARGIN, STRETCH_COMMUTE_REL};
 
 /// A complex number re + i·im acting on the plane ⊥ n as x ↦ re·x + im·(n × x).
@@ -124,18 +124,23 @@ impl RotationStretch {
     /// The closed-form parameters of an affine `m`, when its stretch commutes with its
     /// rotation to [`STRETCH_COMMUTE_REL`] and its rotation turns at least
     /// [`CLOSED_FORM_MIN_ANGLE`] (below it Denman–Beavers is at its ~5e-15 floor, and
-    /// paths of smaller turns keep the iteration's bits); `None` otherwise (the caller
-    /// iterates). The caller checks that `m` is affine and finite.
+    /// paths of smaller turns keep the iteration's bits) or its entries are outside
+    /// [2⁻³⁰⁰, 2³⁰⁰] (where the iteration's determinants overflow); `None` otherwise
+    /// (the caller iterates). The caller checks that `m` is affine and finite.
     pub(crate) fn of(m: &DMat4) -> Option<Self> {
         let trs = decompose(m).ok()?;
         let q = trs.rotation;
         let v = DVec3::new(q.x, q.y, q.z);
         let sv = v.length();
         let theta = 2.0 * sv.atan2(q.w);
-        if !(theta >= CLOSED_FORM_MIN_ANGLE) {
+        // Far outside f64's comfortable range the iteration's determinants overflow:
+        // the closed form then serves every angle (the fit below needs an isotropic
+        // stretch when there is no axis).
+        let far = range_scale3(&DMat3::from_mat4(*m)) != 1.0;
+        if !(theta >= CLOSED_FORM_MIN_ANGLE || far) {
             return None;
         }
-        let n = v / sv;
+        let n = if sv > 0.0 { v / sv } else { DVec3::X };
         let s = trs.stretch;
         let c = n.dot(s * n);
         let a = 0.5 * (s.x_axis.x + s.y_axis.y + s.z_axis.z - c);

@@ -4,7 +4,9 @@
 
 //! `alexa-local`: Alexa's interpolation relative to the segment's middle pose.
 
-use glam::DMat4;
+use glam::{DMat3, DMat4};
+
+use crate::linalg::range_scale3;
 
 use super::alexa::set_affine_row;
 use super::trs_slerp::TrsSlerp;
@@ -28,6 +30,20 @@ pub struct AlexaLocal {
     pub log_b: DMat4,
 }
 
+/// C⁻¹ of an affine C: glam's inverse, except where C's entries are outside
+/// [2⁻³⁰⁰, 2³⁰⁰] (a uniform scale of 1e±103, whose determinant over- or underflows):
+/// there [A t; 0 1]⁻¹ = [A⁻¹, −A⁻¹t; 0 1] with A⁻¹ = k·(k·A)⁻¹, k the exact power of
+/// two of [`range_scale3`].
+fn affine_inverse(c: &DMat4) -> DMat4 {
+    let a = DMat3::from_mat4(*c);
+    let k = range_scale3(&a);
+    if k == 1.0 {
+        return c.inverse();
+    }
+    let a_inv = (a * k).inverse() * k;
+    DMat4::from_mat3_translation(a_inv, -(a_inv * c.w_axis.truncate()))
+}
+
 impl AlexaLocal {
     /// Build C and the two local logs.
     ///
@@ -44,7 +60,7 @@ impl AlexaLocal {
     /// As [`AlexaLocal::new`].
     pub fn from_trs_slerp(trs: &TrsSlerp, a: &DMat4, b: &DMat4) -> Result<Self, PathError> {
         let middle = trs.eval(0.5);
-        let inv = middle.inverse();
+        let inv = affine_inverse(&middle);
         let mut ca = inv * *a;
         let mut cb = inv * *b;
         set_affine_row(&mut ca);

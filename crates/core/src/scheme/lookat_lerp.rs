@@ -8,6 +8,7 @@
 use glam::DMat4;
 
 use crate::error::PathError;
+use crate::linalg::length3;
 use crate::lookat::LookAt;
 
 /// Samples of s at which a segment is checked for a degenerate LookAt before the
@@ -25,9 +26,9 @@ pub struct LookAtLerp {
 
 fn sin_up_view(l: &LookAt) -> f64 {
     let d = l.look - l.eye;
-    let den = d.length() * l.up.length();
-    if den > 0.0 {
-        d.cross(l.up).length() / den
+    let (dl, ul) = (length3(d), length3(l.up));
+    if dl > 0.0 && ul > 0.0 {
+        (d / dl).cross(l.up / ul).length()
     } else {
         0.0
     }
