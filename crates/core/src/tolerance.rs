@@ -92,3 +92,14 @@ pub const SMALL_ANGLE: f64 = 0.05;
 
 /// Safety factor on the second differences that estimate sup‖E''‖ in the table bound.
 pub const BOUND_CURVATURE_SAFETY: f64 = 2.0;
+
+/// Round-off floor of the table bound, in units of [`UNIT_ROUNDOFF`] times κ(M) (the
+/// largest condition number of a table entry's 3×3 part; 1 for a rigid camera): a
+/// table entry is an f64 sample, its lookup an f64 lerp (≤ 3u per entry), and a ray
+/// direction M·c rounded componentwise is off by ≤ 3u·|M||c| ≤ 3u·κ·|M·c|·√3; with
+/// the normalisation and the angle itself, two rays that agree exactly can differ by
+/// ~15u·κ (1.5e-15 rad measured at κ = 1, fov 170°, where a lookup reproduces a
+/// static path). 64 leaves a factor 4 over that; the floor is added to every stated
+/// bound (7e-15 rad ≈ 1.5e-9″ for a rigid camera), so the bound holds where the
+/// lookup is exact too.
+pub const BOUND_ROUNDOFF_ULPS: f64 = 64.0;

@@ -29,6 +29,10 @@
 //! ‖Eⱼ₋₁ − 2Eⱼ + Eⱼ₊₁‖_F / h², times [`BOUND_CURVATURE_SAFETY`]; the same for F. The
 //! image-cone term keeps rolls (whose error is largest at the image corners) tight.
 //!
+//! Round-off: a floor of [`BOUND_ROUNDOFF_ULPS`]·u·κ (κ the largest condition number of
+//! an entry's 3×3 part, 1 for a rigid camera) is added, so the bound also holds where
+//! a lookup reproduces the path exactly and only rounding separates the rays.
+//!
 //! Pixels: the angle divided by the angular size of the central pixel,
 //! 2·atan(tan(fov/2)/height), at the smallest fov of the shutter (the largest pixel
 //! figure; pixels off-centre subtend less, so this is a lower estimate there).
@@ -42,7 +46,7 @@ use super::{lerp_sample, CameraTable, Lookup};
 use crate::linalg::{frobenius3, spectral_norm3, sym_max_eigenvalue};
 use crate::path::{CameraPath, CameraSample};
 use crate::pixel_error::{camera_direction, pixel_angle_at_centre, ErrorBound};
-use crate::tolerance::BOUND_CURVATURE_SAFETY;
+use crate::tolerance::{BOUND_CURVATURE_SAFETY, BOUND_ROUNDOFF_ULPS, UNIT_ROUNDOFF};
 
 /// Samples per smooth piece of the bound: 4 intervals for linear lookup (E is about
 /// quadratic in t), 2 for nearest (E is about linear: the second difference then only
@@ -198,10 +202,12 @@ fn asin_or(s: f64, cap: f64) -> f64 {
 
 /// The bound from the worst pieces: orientation angle + asin F (+ asin(Δeye / depth)),
 /// at most π, in arcseconds and in pixels of the central pixel at `min_fov`.
+#[allow(clippy::too_many_arguments)] // the terms of the bound, each named in the docs
 fn total_bound(
     worst_e: f64,
     worst_f: f64,
     worst_eye: f64,
+    floor: f64,
     min_depth: f64,
     min_fov: f64,
     height: u32,
@@ -216,7 +222,7 @@ fn total_bound(
     } else {
         worst_f
     };
-    let mut angle = worst_e;
+    let mut angle = worst_e + if floor.is_nan() { f64::INFINITY } else { floor };
     angle += asin_or(worst_f, std::f64::consts::PI);
     if min_depth.is_finite() && min_depth > 0.0 {
         angle += asin_or(worst_eye / min_depth, std::f64::consts::FRAC_PI_2);
@@ -271,7 +277,27 @@ impl CameraTable {
             worst_eye = worst_eye.max(piece.eye);
             min_fov = min_fov.min(piece.min_fov);
         }
-        total_bound(worst_e, worst_f, worst_eye, min_depth, min_fov, height)
+        let floor = BOUND_ROUNDOFF_ULPS * UNIT_ROUNDOFF * self.max_condition();
+        total_bound(
+            worst_e, worst_f, worst_eye, floor, min_depth, min_fov, height,
+        )
+    }
+
+    /// The largest condition number κ = ‖M‖₂‖M⁻¹‖₂ of an entry's 3×3 part (≥ 1; +∞
+    /// for a singular or non-finite entry): the scale of the bound's round-off floor.
+    fn max_condition(&self) -> f64 {
+        self.entries
+            .iter()
+            .map(|e| {
+                let m = DMat3::from_mat4(e.world_from_camera);
+                let k = spectral_norm3(&m) * spectral_norm3(&m.inverse());
+                if k.is_nan() {
+                    f64::INFINITY
+                } else {
+                    k
+                }
+            })
+            .fold(1.0, f64::max)
     }
 
     /// The breakpoints of the smooth pieces, in shutter fraction x, sorted: 0, 1, the
@@ -408,6 +434,45 @@ mod tests {
     use crate::path::Key;
     use crate::scheme::Scheme;
     use crate::table::ErrorBudget;
+
+    /// Issue 9, item 9: where a lookup reproduces the path exactly (a static camera:
+    /// every entry the key, E = 0, no curvature) only rounding separates the table's
+    /// rays from the path's, and the stated bound still covers them: it is the floor,
+    /// BOUND_ROUNDOFF_ULPS·u for a rigid camera, and at least the measured angle.
+    #[test]
+    fn the_bound_has_a_round_off_floor() {
+        let key = |t: f64| {
+            Key::look_at(
+                t,
+                DVec3::new(1.0, 1.0, 8.0),
+                DVec3::ZERO,
+                DVec3::new(0.3, 1.0, 0.1),
+                170.0,
+            )
+        };
+        let path = CameraPath::new(Scheme::MatrixLerp, vec![key(0.0), key(1.0)]).unwrap();
+        let floor = BOUND_ROUNDOFF_ULPS * UNIT_ROUNDOFF;
+        for n in [2, 3, 9] {
+            let table = CameraTable::uniform(&path, 0.0, 1.0, n);
+            for lookup in [Lookup::Nearest, Lookup::Linear] {
+                let b = table.error_bound(&path, lookup, 320, 240);
+                let bound = (b.max_angle_arcsec / 3600.0).to_radians();
+                let measured = measured_angle(&table, &path, lookup, 320, 240, 300);
+                assert!(
+                    measured > 0.0,
+                    "n={n} {lookup}: the lookup is not exact to the bit"
+                );
+                assert!(
+                    measured <= bound,
+                    "n={n} {lookup}: {measured:e} > {bound:e}"
+                );
+                assert!(
+                    bound >= floor && bound <= 1.1 * floor,
+                    "{bound:e} vs {floor:e}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn the_stated_bound_holds_under_dense_evaluation() {
