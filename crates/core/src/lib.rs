@@ -54,6 +54,7 @@ pub mod metrics;
 pub mod path;
 pub mod pixel_error;
 pub mod rolling;
+pub(crate) mod rotation_stretch;
 pub mod scene;
 pub mod scheme;
 pub mod slerp;

@@ -133,6 +133,23 @@ fn key_matrix(k: &Key, scheme: Scheme) -> Result<DMat4, PathError> {
     Ok(m)
 }
 
+/// s = (t − t₀)/(t₁ − t₀) clamped to [0, 1], for t₀ ≤ t ≤ t₁ finite. When the span
+/// overflows (keys near ±f64::MAX) all three are halved first (exact: no subnormals at
+/// that size), so s stays the true ratio and never NaN.
+pub(crate) fn local_parameter(t: f64, t0: f64, t1: f64) -> f64 {
+    let span = t1 - t0;
+    let s = if span.is_finite() {
+        (t - t0) / span
+    } else {
+        (0.5 * t - 0.5 * t0) / (0.5 * t1 - 0.5 * t0)
+    };
+    if s >= 0.0 {
+        s.min(1.0)
+    } else {
+        0.0
+    }
+}
+
 impl CameraPath {
     /// Validate keys and build the path (all validation happens here).
     ///
@@ -166,12 +183,18 @@ impl CameraPath {
                 .at_key(i));
             }
         }
+        let look_distance = LookAt::look_distance_for(
+            keys.iter()
+                .zip(&matrices)
+                .filter(|(k, _)| matches!(k.pose, Pose::Matrix(_)))
+                .map(|(_, m)| m.w_axis.truncate()),
+        );
         let lookats: Vec<LookAt> = keys
             .iter()
             .zip(&matrices)
             .map(|(k, m)| match k.pose {
                 Pose::LookAt(l) => l,
-                Pose::Matrix(_) => LookAt::from_world_from_camera(m),
+                Pose::Matrix(_) => LookAt::from_world_from_camera_at(m, look_distance),
             })
             .collect();
         let mut at_keys = matrices.clone();
@@ -268,7 +291,9 @@ impl CameraPath {
 
     /// The LookAt form each key is lerped in by `lookat-lerp`: LookAt keys as given
     /// (their look distance matters to the lerp), matrix keys by
-    /// [`LookAt::from_world_from_camera`]. A renderer that mirrors exact `lookat-lerp`
+    /// [`LookAt::from_world_from_camera_at`] with one look distance for the path,
+    /// [`LookAt::look_distance_for`] their eyes (1 within unit distance of the
+    /// origin). A renderer that mirrors exact `lookat-lerp`
     /// must lerp these, not the LookAt forms of [`CameraPath::key_matrices`].
     pub fn key_lookats(&self) -> &[LookAt] {
         &self.lookats
@@ -307,7 +332,7 @@ impl CameraPath {
         }
         let i = self.keys.partition_point(|k| k.time <= t) - 1;
         let (t0, t1) = (self.keys[i].time, self.keys[i + 1].time);
-        (i, ((t - t0) / (t1 - t0)).clamp(0.0, 1.0))
+        (i, local_parameter(t, t0, t1))
     }
 
     /// The camera at time `t`: the scheme's matrix and fov lerped in s.
@@ -361,6 +386,100 @@ impl CameraPath {
 mod tests {
     use super::*;
     use glam::DVec3;
+
+    /// Issue 9, item 3: keys at ±1e308 (span 2e308 overflows) and at ±f64::MAX: the
+    /// local parameter is (t − t₀)/(t₁ − t₀) (closed form, in halves), never NaN, and
+    /// a matrix-lerp between translations 0 and 8 is at 8·s.
+    #[test]
+    fn key_times_near_the_f64_limits() {
+        for (t0, t1) in [(-1e308, 1e308), (-f64::MAX, f64::MAX), (1e308, f64::MAX)] {
+            let key = |time: f64, x: f64| Key {
+                time,
+                pose: Pose::Matrix(DMat4::from_translation(DVec3::new(x, 0.0, 0.0))),
+                fov_deg: 40.0,
+            };
+            let path =
+                CameraPath::new(Scheme::MatrixLerp, vec![key(t0, 0.0), key(t1, 8.0)]).unwrap();
+            for w in [0.0, 0.125, 0.25, 0.5, 0.75, 1.0] {
+                let t = t0 * (1.0 - w) + t1 * w;
+                let (_, s) = path.segment(t);
+                assert!((s - w).abs() <= 1e-15, "[{t0:e}, {t1:e}] w={w}: s={s}");
+                let m = path.world_from_camera(t);
+                assert!(m.is_finite(), "{m:?}");
+                assert!((m.w_axis.x - 8.0 * w).abs() <= 1e-14, "w={w}: {m:?}");
+                let table = crate::CameraTable::uniform(&path, t0, t1, 5);
+                assert!((table.fraction(t) - w).abs() <= 1e-15, "table w={w}");
+            }
+        }
+    }
+
+    /// Issue 9, item 5: keys with a uniform scale of 1e±103 (|det| 1e±309 over- or
+    /// underflows) are valid under every scheme that keeps scale, and the path samples
+    /// finitely with the scale kept: at the keys the 3×3 part is k·R (by hand).
+    #[test]
+    fn uniform_scales_near_the_f64_limits() {
+        for k in [1e103, 1e-103, 1e150, 1e-150] {
+            let key = |time: f64, angle: f64, x: f64| Key {
+                time,
+                pose: Pose::Matrix(DMat4::from_mat3_translation(
+                    DMat3::from_rotation_y(angle) * k,
+                    DVec3::new(x, 1.0, 2.0),
+                )),
+                fov_deg: 40.0,
+            };
+            for scheme in Scheme::ALL {
+                let path = CameraPath::new(scheme, vec![key(0.0, 0.3, 0.0), key(1.0, 0.9, 4.0)])
+                    .unwrap_or_else(|e| panic!("scale {k:e}, {scheme}: {e}"));
+                for i in 0..=16 {
+                    let m = path.world_from_camera(i as f64 / 16.0);
+                    assert!(m.is_finite(), "scale {k:e}, {scheme}: {m:?}");
+                }
+                if scheme != Scheme::LookAtLerp {
+                    let m = DMat3::from_mat4(path.world_from_camera(1.0)) * (1.0 / k);
+                    let want = DMat3::from_rotation_y(0.9);
+                    assert!(crate::linalg::frobenius3(&(m - want)) < 1e-12, "{scheme}");
+                }
+            }
+        }
+    }
+
+    /// Issue 9, item 6: matrix keys 1e7 to 1e12 from the origin under `lookat-lerp`
+    /// keep their orientation (at the keys: the key's rotation; between them: the
+    /// LookAt of the lerped view −((1−s)·z₀ + s·z₁) and up (1−s)·y₀ + s·y₁, by hand) to
+    /// ~1e-15, however far.
+    #[test]
+    fn far_matrix_keys_under_lookat_lerp() {
+        let (r0, r1) = (DMat3::from_rotation_y(0.4), DMat3::from_rotation_x(-0.3));
+        for far in [1e7, 1e9, 1e10, 1e12] {
+            let t = DVec3::new(1.0, -0.5, 0.3) * far;
+            let key = |time: f64, r: DMat3, dt: DVec3| Key {
+                time,
+                pose: Pose::Matrix(DMat4::from_mat3_translation(r, t + dt)),
+                fov_deg: 40.0,
+            };
+            let path = CameraPath::new(
+                Scheme::LookAtLerp,
+                vec![
+                    key(0.0, r0, DVec3::ZERO),
+                    key(1.0, r1, DVec3::new(2.0, 0.0, 1.0)),
+                ],
+            )
+            .unwrap_or_else(|e| panic!("{far:e}: {e}"));
+            for (time, r) in [(0.0, r0), (1.0, r1)] {
+                let got = DMat3::from_mat4(path.world_from_camera(time));
+                assert!(crate::linalg::frobenius3(&(got - r)) <= 2e-15, "{far:e}");
+            }
+            for s in [0.25, 0.5, 0.75] {
+                let d = -(r0.z_axis * (1.0 - s) + r1.z_axis * s).normalize();
+                let up = r0.y_axis * (1.0 - s) + r1.y_axis * s;
+                let right = d.cross(up).normalize();
+                let want = DMat3::from_cols(right, right.cross(d), -d);
+                let got = DMat3::from_mat4(path.world_from_camera(s));
+                let err = crate::linalg::frobenius3(&(got - want));
+                assert!(err <= 4e-15, "{far:e} s={s}: {err:e}");
+            }
+        }
+    }
 
     #[test]
     fn key_trs_is_decompose_of_the_key_matrices() {
