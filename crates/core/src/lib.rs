@@ -51,6 +51,7 @@ pub mod matrix_exp;
 pub mod matrix_log;
 pub mod matrix_sqrt;
 pub mod metrics;
+pub mod motion;
 pub mod path;
 pub mod pixel_error;
 pub mod rolling;
@@ -62,13 +63,16 @@ pub mod table;
 #[cfg(test)]
 mod test_support;
 pub mod tolerance;
+pub mod transform_path;
 pub mod warp;
 
 pub use decompose::Trs;
 pub use error::PathError;
 pub use lookat::LookAt;
+pub use motion::{Aabb, MotionBounds};
 pub use path::{CameraPath, CameraSample, Key, Pose};
 pub use pixel_error::ErrorBound;
 pub use scheme::Scheme;
 pub use table::{CameraTable, ErrorBudget, Lookup};
+pub use transform_path::{TransformKey, TransformPath};
 pub use warp::{Shutter, TimeWarp};

@@ -10,6 +10,7 @@ use crate::error::PathError;
 use crate::path::CameraPath;
 use crate::rolling::RollingShutter;
 use crate::table::{CameraTable, ErrorBudget, Lookup};
+use crate::transform_path::TransformPath;
 use crate::warp::Shutter;
 
 /// Image size, samples per pixel and the sampler seed: the one settings type of a frame,
@@ -154,8 +155,11 @@ pub enum FrameTable {
 pub struct MeshDesc {
     /// OBJ path, resolved against the scene file's folder.
     pub path: PathBuf,
-    /// Object-to-world transform.
+    /// Object-to-world transform (of a moving mesh: its first key's).
     pub world_from_object: DMat4,
+    /// The path of a moving mesh (`[[mesh.keys]]`, two or more keys), on the camera's
+    /// time axis; `None` for a static mesh (no keys, or one).
+    pub motion: Option<TransformPath>,
     /// Diffuse albedo, linear RGB in [0, 1].
     pub albedo: DVec3,
     /// Emitted radiance, linear RGB.
@@ -206,6 +210,8 @@ mod camera;
 mod check;
 mod error;
 mod file;
+mod mesh;
+mod object_table;
 mod raw;
 mod world;
 pub use file::{

@@ -67,13 +67,21 @@ impl Scene {
     ///
     /// # Errors
     /// `RenderError::Mesh` naming the file (and the line, for a non-finite vertex) when a
-    /// file cannot be read or parsed, has no faces, or has NaN/inf vertices.
+    /// file cannot be read or parsed, has no faces, or has NaN/inf vertices, and for a
+    /// moving mesh (not rendered yet).
     pub fn load(desc: &SceneDesc) -> Result<Scene, RenderError> {
         let origin = desc.camera.render_origin();
         let mut triangles = Vec::new();
         let mut triangle_material = Vec::new();
         let mut materials = Vec::new();
         for (mi, mesh) in desc.meshes.iter().enumerate() {
+            if mesh.motion.as_ref().is_some_and(|p| !p.is_static()) {
+                return Err(RenderError::Mesh {
+                    path: mesh.path.clone(),
+                    line: None,
+                    message: "a moving mesh ([[mesh.keys]]) is not rendered yet: object motion blur lands in the renderer after the core (issue 10)".into(),
+                });
+            }
             let tris = load_obj_triangles(&mesh.path)?;
             materials.push(Material {
                 albedo: mesh.albedo,

@@ -92,6 +92,19 @@ pub(super) struct RawMesh {
     pub(super) rotate: Option<Spanned<RawRotate>>,
     pub(super) translate: Option<Spanned<Vec<f64>>>,
     pub(super) object_to_world: Option<Spanned<Vec<Vec<f64>>>>,
+    pub(super) scheme: Option<Spanned<String>>,
+    pub(super) keys: Option<Spanned<Vec<Spanned<RawMeshKey>>>>,
+}
+
+/// One `[[mesh.keys]]`: a time and the same transform forms as a fixed mesh.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawMeshKey {
+    pub(super) time: Spanned<f64>,
+    pub(super) scale: Option<Spanned<RawScale>>,
+    pub(super) rotate: Option<Spanned<RawRotate>>,
+    pub(super) translate: Option<Spanned<Vec<f64>>>,
+    pub(super) object_to_world: Option<Spanned<Vec<Vec<f64>>>>,
 }
 
 #[derive(Deserialize)]

@@ -235,7 +235,7 @@ fn key_range(path: &CameraPath, open: f64, close: f64) -> (usize, usize) {
 }
 
 /// True when the path is constant over [open, close].
-fn static_within(path: &CameraPath, open: f64, close: f64) -> bool {
+pub(super) fn static_within(path: &CameraPath, open: f64, close: f64) -> bool {
     if path.is_static() {
         return true;
     }

@@ -4,11 +4,14 @@
 //! * this module: [`CameraTable`], its construction and its lookups;
 //! * [`lookup`]: the lookup modes ([`Lookup`]);
 //! * [`bound`]: the error bound ([`CameraTable::error_bound`]) and its derivation;
-//! * [`auto`]: the smallest table meeting a budget ([`CameraTable::auto`]).
+//! * [`auto`]: the smallest table meeting a budget ([`CameraTable::auto`]);
+//! * [`object`]: tables of moving objects, their world error and the pixel budget
+//!   ([`CameraTable::auto_object`]).
 
 pub mod auto;
 pub mod bound;
 pub mod lookup;
+pub mod object;
 #[cfg(test)]
 mod test_support;
 

@@ -1,0 +1,222 @@
+//! The table policy of a moving mesh for one frame: the camera's lookup and table size,
+//! and for `auto` the camera's pixel budget through the object's distance and size.
+
+use glam::DVec3;
+
+use super::{CameraDesc, FrameTable, TableSize};
+use crate::error::PathError;
+use crate::motion::{Aabb, MotionBounds};
+use crate::table::object::ObjectBudget;
+use crate::table::{CameraTable, Lookup};
+use crate::transform_path::TransformPath;
+
+/// Samples of the camera's eye and of the object's path for the distance between them.
+const DISTANCE_SAMPLES: usize = 256;
+
+/// The distance between two boxes (0 when they overlap).
+fn box_distance(a: &Aabb, b: &Aabb) -> f64 {
+    let gap = (a.min - b.max).max(b.min - a.max).max(DVec3::ZERO);
+    gap.length()
+}
+
+impl CameraDesc {
+    /// The box of the eye over the shutter: the eye at [`DISTANCE_SAMPLES`] + 1 uniform
+    /// times and every key time inside, grown by the largest step between neighbours
+    /// (so a path that bulges between two samples stays inside).
+    pub fn eye_bounds(&self) -> Aabb {
+        let (open, close) = (self.shutter.open, self.shutter.close);
+        let mut times: Vec<f64> = (0..=DISTANCE_SAMPLES)
+            .map(|j| {
+                let x = j as f64 / DISTANCE_SAMPLES as f64;
+                open * (1.0 - x) + close * x
+            })
+            .chain(self.path.key_times_in(open, close))
+            .collect();
+        times.sort_by(f64::total_cmp);
+        let eyes: Vec<DVec3> = times
+            .iter()
+            .map(|&t| self.path.world_from_camera(t).w_axis.truncate())
+            .collect();
+        let step = eyes
+            .windows(2)
+            .map(|w| (w[1] - w[0]).length())
+            .fold(0.0, f64::max);
+        Aabb::of_points(eyes).grown(step)
+    }
+
+    /// How a moving mesh with object-space box `object` gets its matrix in a `width` ×
+    /// `height` frame: as [`CameraDesc::frame_table`] with the camera's lookup and table
+    /// size — one `nearest` entry when it is static over the shutter, [`FrameTable::Exact`]
+    /// for `exact`, `Fixed(n)` uniform — and for `auto` the smallest table whose object
+    /// bound ([`CameraTable::auto_object`]) meets `max_error_px` seen from the camera:
+    /// d is the distance from [`CameraDesc::eye_bounds`] to the object's motion bounds
+    /// through a fine table of [`DISTANCE_SAMPLES`] + 1 entries grown by a tenth of that
+    /// box's diagonal, the fov the smallest of the camera's keys.
+    ///
+    /// # Errors
+    /// [`PathError::EmptyFrame`], [`PathError::EmptyTable`].
+    pub fn object_table(
+        &self,
+        motion: &TransformPath,
+        object: &Aabb,
+        width: u32,
+        height: u32,
+    ) -> Result<FrameTable, PathError> {
+        if width == 0 || height == 0 {
+            return Err(PathError::EmptyFrame { width, height });
+        }
+        let (open, close) = (self.shutter.open, self.shutter.close);
+        let path = motion.as_camera_path();
+        if motion.is_static() {
+            return Ok(FrameTable::Table {
+                table: CameraTable::uniform(path, open, close, 1),
+                lookup: Lookup::Nearest,
+                bound_px: Some(0.0),
+            });
+        }
+        if self.lookup == Lookup::Exact {
+            return Ok(FrameTable::Exact);
+        }
+        match self.table {
+            TableSize::Fixed(0) => Err(PathError::EmptyTable),
+            TableSize::Fixed(n) => Ok(FrameTable::Table {
+                table: CameraTable::uniform(path, open, close, n),
+                lookup: self.lookup,
+                bound_px: None,
+            }),
+            TableSize::Auto => {
+                let fine = CameraTable::uniform(path, open, close, DISTANCE_SAMPLES + 1);
+                let matrices: Vec<_> = fine.entries().iter().map(|e| e.world_from_camera).collect();
+                let moving = MotionBounds::from_table(&matrices, object);
+                let moving = moving.grown(0.1 * (moving.max - moving.min).length());
+                let min_fov_deg = self
+                    .path
+                    .keys()
+                    .iter()
+                    .map(|k| k.fov_deg)
+                    .fold(f64::INFINITY, f64::min);
+                let budget = ObjectBudget {
+                    height,
+                    aspect: width as f64 / height as f64,
+                    min_fov_deg,
+                    min_distance: box_distance(&self.eye_bounds(), &moving),
+                    max_error_px: self.max_error_px,
+                };
+                let (table, px) =
+                    CameraTable::auto_object(path, open, close, self.lookup, object, budget);
+                Ok(FrameTable::Table {
+                    table,
+                    lookup: self.lookup,
+                    bound_px: Some(px),
+                })
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    use crate::path::{CameraPath, Key};
+    use crate::scheme::Scheme;
+    use crate::transform_path::TransformKey;
+    use crate::warp::{Shutter, TimeWarp};
+    use glam::{DMat4, DQuat};
+
+    fn camera(lookup: Lookup) -> CameraDesc {
+        let key = |t: f64| {
+            Key::look_at(
+                t,
+                DVec3::new(t, 0.0, 0.0),
+                DVec3::new(t, 0.0, -1.0),
+                DVec3::Y,
+                40.0,
+            )
+        };
+        let path = CameraPath::new(Scheme::TrsSlerp, vec![key(0.0), key(1.0)]).unwrap();
+        let shutter = Shutter {
+            open: 0.0,
+            close: 1.0,
+            warp: TimeWarp::Linear,
+        };
+        CameraDesc::new(path, shutter, TableSize::Auto, lookup)
+    }
+
+    fn spinner(z: f64) -> TransformPath {
+        let keys: Vec<TransformKey> = (0..3)
+            .map(|i| TransformKey {
+                time: i as f64 * 0.5,
+                world_from_object: DMat4::from_rotation_translation(
+                    DQuat::from_rotation_y(i as f64 * 2.0),
+                    DVec3::new(0.0, 0.0, z),
+                ),
+            })
+            .collect();
+        TransformPath::new(Scheme::TrsSlerp, &keys).unwrap()
+    }
+
+    /// auto meets the budget, and a nearer object takes more entries; exact and static
+    /// follow the camera's policy.
+    #[test]
+    fn object_table_follows_the_camera_policy() {
+        let unit = Aabb {
+            min: DVec3::splat(-1.0),
+            max: DVec3::ONE,
+        };
+        let cam = camera(Lookup::Linear);
+        let size = |z: f64| match cam.object_table(&spinner(z), &unit, 320, 240).unwrap() {
+            FrameTable::Table {
+                table,
+                lookup,
+                bound_px,
+            } => {
+                assert_eq!(lookup, Lookup::Linear);
+                assert!(bound_px.unwrap() <= cam.max_error_px);
+                table.len()
+            }
+            FrameTable::Exact => panic!("exact"),
+        };
+        assert!(size(-8.0) > size(-80.0));
+        let exact = camera(Lookup::Exact);
+        assert!(matches!(
+            exact.object_table(&spinner(-8.0), &unit, 320, 240),
+            Ok(FrameTable::Exact)
+        ));
+        let still = TransformPath::new(
+            Scheme::TrsSlerp,
+            &[TransformKey {
+                time: 0.0,
+                world_from_object: DMat4::IDENTITY,
+            }],
+        )
+        .unwrap();
+        let Ok(FrameTable::Table { table, lookup, .. }) =
+            exact.object_table(&still, &unit, 320, 240)
+        else {
+            panic!()
+        };
+        assert_eq!((table.len(), lookup), (1, Lookup::Nearest));
+        assert_eq!(
+            cam.object_table(&still, &unit, 0, 240).unwrap_err(),
+            PathError::EmptyFrame {
+                width: 0,
+                height: 240
+            }
+        );
+    }
+
+    #[test]
+    fn box_distance_is_the_gap() {
+        let a = Aabb {
+            min: DVec3::ZERO,
+            max: DVec3::ONE,
+        };
+        let b = Aabb {
+            min: DVec3::new(4.0, 5.0, 0.5),
+            max: DVec3::splat(6.0),
+        };
+        assert_eq!(box_distance(&a, &b), 5.0);
+        assert_eq!(box_distance(&a, &a), 0.0);
+    }
+}
