@@ -484,3 +484,32 @@ fn a_successful_render_prints_no_error_lines() {
     assert_eq!(err.trim().lines().count(), 1, "one closing line:\n{err}");
     assert!(err.contains("wrote"), "{err}");
 }
+
+/// Issue 10: bad mesh keys are bad input located at the key (exit 2), as camera keys are.
+#[test]
+fn bad_mesh_keys_are_located_bad_input() {
+    let d = scratch("mesh-keys");
+    let keys =
+        "\n[[mesh.keys]]\ntime = 0.0\n\n[[mesh.keys]]\ntime = 0.0\ntranslate = [1.0, 0.0, 0.0]\n";
+    let p = small_scene(&d, keys);
+    let text = std::fs::read_to_string(&p).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let line = lines.iter().rposition(|l| *l == "time = 0.0").unwrap() + 1;
+    let out = d.join("o.png");
+    assert_bad_input(
+        &run(&["render", s(&p), "-o", s(&out)]),
+        &[
+            &format!("scene.toml:{line}:8:"),
+            "mesh[0].keys[1].time",
+            "strictly increase",
+        ],
+    );
+    let p = small_scene(
+        &d,
+        "\n[[mesh.keys]]\ntime = 0.0\nscale = [1.0, -1.0, 1.0]\n",
+    );
+    assert_bad_input(
+        &run(&["render", s(&p), "-o", s(&out)]),
+        &["scene.toml:", "mesh[0].keys[0].scale", "positive"],
+    );
+}
