@@ -6,11 +6,13 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
 use glam::{Vec3, Vec3A};
+use obvhs::cwbvh::CwBvh;
 use obvhs::ray::{Ray, RayHit};
 use rayon::prelude::*;
 
 use crate::error::RenderError;
 use crate::image::Image;
+use crate::instance::Instance;
 use crate::job::RenderJob;
 use crate::layout::{AreaLight, RenderMode, TraceHit, TraceRay, Triangle, LIGHT_HIT_BIT, MISS};
 use crate::sampling::{sample_1d, sample_2d, DIM_LIGHT, DIM_PIXEL, DIM_TIME};
@@ -56,24 +58,29 @@ fn clean_direction(d: Vec3) -> Vec3 {
     )
 }
 
-/// The obvhs ray of a query, as make_traversal_ray builds it; `None` for an empty scene.
-fn traversal_ray(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f32) -> Option<Ray> {
-    if scene.bvh.nodes.is_empty() {
+/// The obvhs ray of a query, as make_traversal_ray builds it; `None` for an empty tree.
+fn traversal_ray(bvh: &CwBvh, origin: Vec3, direction: Vec3, tmax: f32) -> Option<Ray> {
+    if bvh.nodes.is_empty() {
         return None;
     }
     let d = clean_direction(direction);
     Some(Ray::new(Vec3A::from(origin), Vec3A::from(d), 0.0, tmax))
 }
 
-/// Closest hit: (t, slot) or (tmax, MISS).
-pub(crate) fn closest_hit(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f32) -> (f32, u32) {
-    let Some(ray) = traversal_ray(scene, origin, direction, tmax) else {
+/// Closest hit in one tree: (t, slot) or (tmax, MISS).
+fn closest_in(
+    bvh: &CwBvh,
+    tris: &[Triangle],
+    origin: Vec3,
+    direction: Vec3,
+    tmax: f32,
+) -> (f32, u32) {
+    let Some(ray) = traversal_ray(bvh, origin, direction, tmax) else {
         return (tmax, MISS);
     };
     let mut hit = RayHit::none();
     hit.t = tmax;
-    let tris = &scene.triangles;
-    let found = scene.bvh.ray_traverse(ray, &mut hit, |r, id| {
+    let found = bvh.ray_traverse(ray, &mut hit, |r, id| {
         intersect_triangle(
             &tris[id],
             Vec3::from(r.origin),
@@ -88,14 +95,13 @@ pub(crate) fn closest_hit(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f3
     }
 }
 
-/// Any hit before tmax.
-pub(crate) fn any_hit(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f32) -> (f32, u32) {
-    let Some(ray) = traversal_ray(scene, origin, direction, tmax) else {
+/// Any hit before tmax in one tree.
+fn any_in(bvh: &CwBvh, tris: &[Triangle], origin: Vec3, direction: Vec3, tmax: f32) -> (f32, u32) {
+    let Some(ray) = traversal_ray(bvh, origin, direction, tmax) else {
         return (tmax, MISS);
     };
-    let tris = &scene.triangles;
     let mut result = (tmax, MISS);
-    scene.bvh.ray_traverse_miss(ray, |r, id| {
+    bvh.ray_traverse_miss(ray, |r, id| {
         let t = intersect_triangle(
             &tris[id],
             Vec3::from(r.origin),
@@ -108,6 +114,93 @@ pub(crate) fn any_hit(scene: &Scene, origin: Vec3, direction: Vec3, tmax: f32) -
         t
     });
     result
+}
+
+/// The instances whose boxes the ray meets before `tmax`, with the ray in each one's
+/// object space at shutter fraction `time` ([`crate::instance`]).
+fn instance_rays(
+    scene: &Scene,
+    origin: Vec3,
+    direction: Vec3,
+    time: f32,
+) -> impl Iterator<Item = (&Instance, Vec3, Vec3)> + '_ {
+    scene
+        .instances
+        .iter()
+        .filter(move |i| i.hit_by(origin, direction, f32::INFINITY))
+        .map(move |i| {
+            let (_, object_from_world) = i.at(time);
+            (
+                i,
+                object_from_world.transform_point3(origin),
+                object_from_world.transform_vector3(direction),
+            )
+        })
+}
+
+/// Closest hit at shutter fraction `time`: (t, slot) or (tmax, MISS). The static tree
+/// first, then every moving instance the ray's box test admits.
+pub(crate) fn closest_hit(
+    scene: &Scene,
+    origin: Vec3,
+    direction: Vec3,
+    tmax: f32,
+    time: f32,
+) -> (f32, u32) {
+    let mut best = closest_in(&scene.bvh, &scene.triangles, origin, direction, tmax);
+    for (inst, o, d) in instance_rays(scene, origin, direction, time) {
+        if !inst.hit_by(origin, direction, best.0) {
+            continue;
+        }
+        let blas = &scene.blases[inst.blas];
+        let (t, slot) = closest_in(&blas.bvh, &blas.triangles, o, d, best.0);
+        if slot != MISS {
+            best = (t, inst.slot_base + slot);
+        }
+    }
+    best
+}
+
+/// Any hit before tmax at shutter fraction `time`.
+pub(crate) fn any_hit(
+    scene: &Scene,
+    origin: Vec3,
+    direction: Vec3,
+    tmax: f32,
+    time: f32,
+) -> (f32, u32) {
+    let hit = any_in(&scene.bvh, &scene.triangles, origin, direction, tmax);
+    if hit.1 != MISS {
+        return hit;
+    }
+    for (inst, o, d) in instance_rays(scene, origin, direction, time) {
+        if !inst.hit_by(origin, direction, tmax) {
+            continue;
+        }
+        let blas = &scene.blases[inst.blas];
+        let (t, slot) = any_in(&blas.bvh, &blas.triangles, o, d, tmax);
+        if slot != MISS {
+            return (t, inst.slot_base + slot);
+        }
+    }
+    (tmax, MISS)
+}
+
+/// The material index and the (unnormalised) world-space geometric normal of the
+/// triangle in `slot`, at shutter fraction `time` for a moving instance.
+fn surface(scene: &Scene, slot: u32, time: f32) -> (u32, Vec3) {
+    if let Some(tri) = scene.triangles.get(slot as usize) {
+        return (
+            tri.material,
+            Vec3::from_array(tri.e1).cross(Vec3::from_array(tri.e2)),
+        );
+    }
+    let inst = scene.instance_of(slot);
+    let tri = &scene.blases[inst.blas].triangles[(slot - inst.slot_base) as usize];
+    let (world_from_object, _) = inst.at(time);
+    let e1 = world_from_object.transform_vector3(Vec3::from_array(tri.e1));
+    let e2 = world_from_object.transform_vector3(Vec3::from_array(tri.e2));
+    (inst.material, e1.cross(e2))
 }
 
 fn intersect_light(l: &AreaLight, origin: Vec3, d: Vec3, tmax: f32) -> f32 {
@@ -136,18 +229,34 @@ fn shadow_offset(p: Vec3) -> f32 {
     1e-4 * (1.0 + p.abs().max_element())
 }
 
-/// radiance of shade.wgsl: (rgb, t, primitive slot).
+/// The ray of one pixel sample: render-space origin and direction, and the warped
+/// shutter fraction at which moving meshes are placed.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SampleRay {
+    /// Render-space origin.
+    pub origin: Vec3,
+    /// Direction.
+    pub direction: Vec3,
+    /// Shutter fraction in [0, 1] (the camera's lookup fraction).
+    pub time: f32,
+}
+
+/// radiance of shade.wgsl: (rgb, t, primitive slot). Shadow rays share the ray's time.
 pub(crate) fn radiance(
     scene: &Scene,
     mode: RenderMode,
     seed: u32,
-    origin: Vec3,
-    direction: Vec3,
+    ray: SampleRay,
     pixel: u32,
     index: u32,
 ) -> ([f32; 3], f32, u32) {
+    let SampleRay {
+        origin,
+        direction,
+        time,
+    } = ray;
     let d = clean_direction(direction);
-    let (mut t, primitive) = closest_hit(scene, origin, d, f32::INFINITY);
+    let (mut t, primitive) = closest_hit(scene, origin, d, f32::INFINITY, time);
     let mut light_hit = MISS;
     for (k, l) in scene.lights.iter().enumerate() {
         let tl = intersect_light(l, origin, d, t);
@@ -163,12 +272,10 @@ pub(crate) fn radiance(
     if primitive == MISS {
         return (scene.sky.to_array(), f32::INFINITY, MISS);
     }
-    let tri = &scene.triangles[primitive as usize];
-    let material = &scene.materials[tri.material as usize];
+    let (material, n) = surface(scene, primitive, time);
+    let material = &scene.materials[material as usize];
     let albedo = Vec3::from_slice(&material.albedo[..3]);
-    let mut n = Vec3::from_array(tri.e1)
-        .cross(Vec3::from_array(tri.e2))
-        .normalize();
+    let mut n = n.normalize();
     if n.dot(d) > 0.0 {
         n = -n;
     }
@@ -181,7 +288,7 @@ pub(crate) fn radiance(
     let mut rgb = Vec3::from_slice(&material.emission[..3]);
     if let Some((sun_dir, irr)) = scene.sun {
         let cos_s = n.dot(sun_dir);
-        if cos_s > 0.0 && any_hit(scene, p_shadow, sun_dir, f32::INFINITY).1 == MISS {
+        if cos_s > 0.0 && any_hit(scene, p_shadow, sun_dir, f32::INFINITY, time).1 == MISS {
             rgb += brdf * irr * cos_s;
         }
     }
@@ -196,7 +303,9 @@ pub(crate) fn radiance(
         let wi = w / dist;
         let cos_s = n.dot(wi);
         let cos_l = -Vec3::from_slice(&l.normal[..3]).dot(wi);
-        if cos_s > 0.0 && cos_l > 0.0 && any_hit(scene, p_shadow, wi, dist * (1.0 - 1e-4)).1 == MISS
+        if cos_s > 0.0
+            && cos_l > 0.0
+            && any_hit(scene, p_shadow, wi, dist * (1.0 - 1e-4), time).1 == MISS
         {
             rgb += brdf * Vec3::from_slice(&l.emission[..3]) * (cos_s * cos_l * l.area / dist2);
         }
@@ -210,6 +319,7 @@ fn pixel_sample(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32, s: u32) -> ([
     let pixel = y.wrapping_mul(settings.width).wrapping_add(x);
     let jitter = sample_2d(pixel, s, DIM_PIXEL, settings.seed);
     let u = sample_1d(pixel, s, DIM_TIME, settings.seed);
+    let time = cam.row_fraction(y, cam.warp(u));
     let c = cam.sample_row(u, y);
     let ray = cam.generate_ray(
         [x as f32 + jitter[0], y as f32 + jitter[1]],
@@ -221,8 +331,11 @@ fn pixel_sample(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32, s: u32) -> ([
         job.scene(),
         job.mode(),
         settings.seed,
-        ray.origin,
-        ray.direction,
+        SampleRay {
+            origin: ray.origin,
+            direction: ray.direction,
+            time,
+        },
         pixel,
         s,
     )
@@ -286,16 +399,17 @@ pub fn render_cpu(job: &RenderJob, progress: &mut dyn FnMut(u64, u64)) -> Image 
     image
 }
 
-/// The ray-list query on the CPU: closest (or any) hit of each render-space ray.
+/// The ray-list query on the CPU: closest (or any) hit of each render-space ray, moving
+/// meshes placed at shutter fraction 0 (the ray list carries no time).
 pub fn trace_rays_cpu(scene: &Scene, rays: &[TraceRay]) -> Vec<TraceHit> {
     rays.iter()
         .map(|r| {
             let o = Vec3::from_array(r.origin);
             let d = Vec3::from_array(r.direction);
             let (t, p) = if r.any_hit != 0 {
-                any_hit(scene, o, d, r.tmax)
+                any_hit(scene, o, d, r.tmax, 0.0)
             } else {
-                closest_hit(scene, o, d, r.tmax)
+                closest_hit(scene, o, d, r.tmax, 0.0)
             };
             TraceHit {
                 primitive: p,

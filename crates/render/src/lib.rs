@@ -21,6 +21,7 @@ mod cpu;
 mod error;
 mod gpu;
 mod image;
+mod instance;
 mod job;
 pub mod layout;
 mod output;

@@ -2,15 +2,16 @@
 //! lights, sky, and one obvhs CWBVH over the triangles.
 
 use std::path::Path;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use glam::{DVec3, Vec3A};
-use obvhs::cwbvh::builder::build_cwbvh_from_tris;
 use obvhs::cwbvh::CwBvh;
 use obvhs::BvhBuildParams;
 use shutter_core::scene::{self, SceneDesc, Sun};
+use shutter_core::Aabb;
 
 use crate::error::RenderError;
+use crate::instance::{to_f32, Blas, Instance};
 use crate::layout::{self, Triangle, STACK_SIZE};
 
 /// A mesh material: diffuse albedo and emission, linear RGB.
@@ -57,36 +58,49 @@ pub struct Scene {
     pub(crate) lights: Vec<layout::AreaLight>,
     pub(crate) sun: Option<(glam::Vec3, glam::Vec3)>,
     pub(crate) sky: glam::Vec3,
+    /// Object-space trees of the moving meshes (one per mesh file).
+    pub(crate) blases: Vec<Blas>,
+    /// The moving meshes, in slot order (slots after the static triangles').
+    pub(crate) instances: Vec<Instance>,
     build_time: Duration,
 }
 
 impl Scene {
-    /// Load every mesh of `desc` (OBJ through tobj, triangulated), transform it to world
-    /// space, and build the BVH in the camera-world space of `desc.camera` (origin at the
-    /// camera's eye at mid-shutter).
+    /// Load every mesh of `desc` (OBJ through tobj, triangulated), transform each static
+    /// mesh to world space, and build the BVH in the camera-world space of `desc.camera`
+    /// (origin at the camera's eye at mid-shutter). Each moving mesh becomes an instance
+    /// (module [`crate::instance`]): an object-space BVH shared by every mesh of the same
+    /// file, and its object table for a `desc.image` frame ([`CameraDesc::object_table`]).
+    /// Input triangle indices ([`Scene::original_index`]) count every mesh's triangles in
+    /// file order.
+    ///
+    /// [`CameraDesc::object_table`]: shutter_core::scene::CameraDesc::object_table
     ///
     /// # Errors
     /// `RenderError::Mesh` naming the file (and the line, for a non-finite vertex) when a
     /// file cannot be read or parsed, has no faces, or has NaN/inf vertices, and for a
-    /// moving mesh (not rendered yet).
+    /// moving mesh under `lookup = "exact"` (objects are looked up in tables only);
+    /// `RenderError::Camera` when an object table is refused.
     pub fn load(desc: &SceneDesc) -> Result<Scene, RenderError> {
         let origin = desc.camera.render_origin();
         let mut triangles = Vec::new();
         let mut triangle_material = Vec::new();
+        let mut static_input = Vec::new();
         let mut materials = Vec::new();
+        let mut moving = Vec::new();
+        let mut input = 0u32;
         for (mi, mesh) in desc.meshes.iter().enumerate() {
-            if mesh.motion.as_ref().is_some_and(|p| !p.is_static()) {
-                return Err(RenderError::Mesh {
-                    path: mesh.path.clone(),
-                    line: None,
-                    message: "a moving mesh ([[mesh.keys]]) is not rendered yet: object motion blur lands in the renderer after the core (issue 10)".into(),
-                });
-            }
             let tris = load_obj_triangles(&mesh.path)?;
             materials.push(Material {
                 albedo: mesh.albedo,
                 emission: mesh.emission,
             });
+            if let Some(motion) = mesh.motion.as_ref().filter(|p| !p.is_static()) {
+                let first = input;
+                input += tris.len() as u32;
+                moving.push((mi, motion, tris, first));
+                continue;
+            }
             for [a, b, c] in tris {
                 let m = &mesh.world_from_object;
                 let w = [
@@ -103,6 +117,8 @@ impl Scene {
                 }
                 triangles.push(w);
                 triangle_material.push(mi as u32);
+                static_input.push(input);
+                input += 1;
             }
         }
         let lighting = Lighting {
@@ -110,13 +126,72 @@ impl Scene {
             area_lights: desc.area_lights.clone(),
             sky: desc.sky,
         };
-        Scene::from_triangles(
+        let mut scene = Scene::from_triangles(
             &triangles,
             &triangle_material,
             &materials,
             &lighting,
             origin,
-        )
+        )?;
+        if !moving.is_empty() {
+            for slot in &mut scene.original {
+                *slot = static_input[*slot as usize];
+            }
+            for (mi, motion, tris, first) in moving {
+                scene.add_instance(desc, mi, motion, &tris, first)?;
+            }
+        }
+        Ok(scene)
+    }
+
+    /// Add moving mesh `mi` of `desc` as an instance: its file's BLAS (built on first use),
+    /// its object table and motion bounds; its triangles `tris` (object space) are
+    /// inputs `first`, `first + 1`, ….
+    fn add_instance(
+        &mut self,
+        desc: &SceneDesc,
+        mi: usize,
+        motion: &shutter_core::TransformPath,
+        tris: &[[DVec3; 3]],
+        first: u32,
+    ) -> Result<(), RenderError> {
+        let mesh = &desc.meshes[mi];
+        let shared = desc.meshes[..mi]
+            .iter()
+            .filter(|m| m.motion.as_ref().is_some_and(|p| !p.is_static()))
+            .position(|m| m.path == mesh.path);
+        let blas = match shared {
+            Some(k) => self.instances[k].blas,
+            None => {
+                let (blas, time) = Blas::build(&to_f32(tris), |_| 0, default_build_params())?;
+                self.build_time += time;
+                self.blases.push(blas);
+                self.blases.len() - 1
+            }
+        };
+        let object = Aabb::of_points(self.blases[blas].triangles.iter().flat_map(|t| {
+            let v0 = glam::Vec3::from_array(t.v0);
+            [
+                v0,
+                v0 + glam::Vec3::from_array(t.e1),
+                v0 + glam::Vec3::from_array(t.e2),
+            ]
+            .map(|v| v.as_dvec3())
+        }));
+        let (w, h) = (desc.image.width, desc.image.height);
+        let table = desc.camera.object_table(motion, &object, w, h)?;
+        let slot_base = self.original.len() as u32;
+        let instance = Instance::new(blas, slot_base, mi as u32, &table, &object, self.origin)
+            .ok_or_else(|| RenderError::Mesh {
+                path: mesh.path.clone(),
+                line: None,
+                message: "a moving mesh cannot use lookup `exact`: object matrices are looked up in tables; use lookup `nearest` or `linear`".into(),
+            })?;
+        debug_assert_eq!(self.blases[blas].original.len(), tris.len());
+        let original = &self.blases[blas].original;
+        self.original.extend(original.iter().map(|&i| first + i));
+        self.instances.push(instance);
+        Ok(())
     }
 
     /// Build a scene from world-space triangles, each with an index into `materials`,
@@ -193,31 +268,12 @@ impl Scene {
                 v2: Vec3A::from((t[2] - origin).as_vec3()),
             })
             .collect();
-        let start = Instant::now();
-        let bvh = if render.is_empty() {
-            CwBvh::default()
-        } else {
-            let mut core = Duration::ZERO;
-            build_cwbvh_from_tris(&render, params, &mut core)
-        };
-        let build_time = start.elapsed();
-        check_bvh_depth(&bvh)?;
-        // Reorder once so leaves index the triangle buffer directly.
-        let original = bvh.primitive_indices.clone();
-        let gpu_triangles = original
-            .iter()
-            .map(|&i| {
-                let t = &render[i as usize];
-                Triangle {
-                    v0: t.v0.to_array(),
-                    material: triangle_material[i as usize],
-                    e1: (t.v1 - t.v0).to_array(),
-                    _pad0: 0,
-                    e2: (t.v2 - t.v0).to_array(),
-                    _pad1: 0,
-                }
-            })
-            .collect();
+        let (blas, build_time) = Blas::build(&render, |i| triangle_material[i], params)?;
+        let Blas {
+            bvh,
+            triangles: gpu_triangles,
+            original,
+        } = blas;
         let gpu_materials = materials
             .iter()
             .map(|m| layout::Material {
@@ -255,6 +311,8 @@ impl Scene {
             lights,
             sun,
             sky: lighting.sky.as_vec3(),
+            blases: Vec::new(),
+            instances: Vec::new(),
             build_time,
         })
     }
@@ -262,6 +320,27 @@ impl Scene {
     /// Number of triangles (BVH slots; equal to the input count without spatial splits).
     pub fn triangle_count(&self) -> usize {
         self.triangles.len()
+    }
+
+    /// Number of moving meshes (instances over object-space BVHs).
+    pub fn instance_count(&self) -> usize {
+        self.instances.len()
+    }
+
+    /// Number of object-space BVHs (one per distinct moving mesh file).
+    pub fn blas_count(&self) -> usize {
+        self.blases.len()
+    }
+
+    /// True when some mesh moves during the shutter.
+    pub fn has_moving_meshes(&self) -> bool {
+        !self.instances.is_empty()
+    }
+
+    /// The instance owning global slot `slot` (≥ the static triangles' count).
+    pub(crate) fn instance_of(&self, slot: u32) -> &Instance {
+        let k = self.instances.partition_point(|i| i.slot_base <= slot);
+        &self.instances[k - 1]
     }
 
     /// Number of BVH nodes.
@@ -318,7 +397,7 @@ pub fn bvh_depth(bvh: &CwBvh) -> u32 {
 
 /// Refuse a tree the shader's traversal stack cannot hold (obvhs's own traversal has the
 /// same limit and asserts it in `CwBvh::validate`).
-fn check_bvh_depth(bvh: &CwBvh) -> Result<(), RenderError> {
+pub(crate) fn check_bvh_depth(bvh: &CwBvh) -> Result<(), RenderError> {
     let depth = bvh_depth(bvh);
     if depth >= STACK_SIZE {
         return Err(RenderError::BvhTooDeep {

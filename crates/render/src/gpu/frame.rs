@@ -59,6 +59,16 @@ struct Bound<'a> {
     stride: u64,
 }
 
+/// The GPU path does not trace moving meshes yet: refuse them, naming `--cpu`.
+pub(crate) fn refuse_moving(scene: &crate::scene::Scene) -> Result<(), RenderError> {
+    if scene.has_moving_meshes() {
+        return Err(RenderError::MovingMeshesOnGpu {
+            count: scene.instance_count(),
+        });
+    }
+    Ok(())
+}
+
 impl GpuRenderer {
     /// [`GpuRenderer::render`] on an uploaded scene.
     ///
@@ -72,6 +82,7 @@ impl GpuRenderer {
         job: &RenderJob,
         progress: &mut dyn FnMut(u64, u64),
     ) -> Result<Image, RenderError> {
+        refuse_moving(job.scene())?;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let (scene, settings) = (job.scene(), *job.settings());
         let camera = CameraTwin::new(job.camera(), scene.origin());
