@@ -18,6 +18,9 @@ override CAMERA_LOOKUP: u32 = 0u;
 // Which lights the scene has, set per pipeline by the host: bit 0 area lights
 // (FrameParams.light_count > 0), bit 1 the sun (FrameParams.sun_enabled ≠ 0).
 override SCENE_LIGHTS: u32 = 3u;
+// 1 when the scene has moving meshes (instances), 0 otherwise: a static scene's kernel
+// folds the instance loop away and traverses its one tree exactly as before.
+override SCENE_INSTANCES: u32 = 1u;
 
 // A primitive id that means "no hit".
 const MISS: u32 = 0xffffffffu;
@@ -166,11 +169,39 @@ struct TraceHit {
     _pad1: u32,
 }
 
+// One moving mesh (crates/render/src/instance.rs): its render-space motion-bounded box,
+// its entries, its tree's root node and first triangle in `nodes` and `triangles`, the
+// global slot of its triangle 0, its material and its lookup (LOOKUP_NEAREST or
+// LOOKUP_LINEAR). A scene without instances has one placeholder with an empty box.
+struct InstanceRecord {
+    bounds_min: vec3<f32>,
+    entry_base: u32,
+    bounds_max: vec3<f32>,
+    entry_count: u32,
+    node_base: u32,
+    triangle_base: u32,
+    slot_base: u32,
+    material: u32,
+    lookup: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+}
+
+// One table entry of an instance: world_from_object relative to the render origin and
+// its inverse (taken in f64 on the host).
+struct InstanceEntry {
+    world_from_object: mat4x4<f32>,
+    object_from_world: mat4x4<f32>,
+}
+
 // Scene: one update per scene.
 @group(0) @binding(0) var<storage, read> nodes: array<vec4<u32>>;
 @group(0) @binding(1) var<storage, read> triangles: array<Triangle>;
 @group(0) @binding(2) var<storage, read> materials: array<Material>;
 @group(0) @binding(3) var<storage, read> lights: array<AreaLight>;
+@group(0) @binding(4) var<storage, read> instances: array<InstanceRecord>;
+@group(0) @binding(5) var<storage, read> instance_entries: array<InstanceEntry>;
 // Frame: camera and settings.
 @group(1) @binding(0) var<uniform> frame: FrameParams;
 @group(1) @binding(1) var<uniform> camera: CameraParams;

@@ -40,7 +40,9 @@ fn shadow_offset(p: vec3<f32>) -> f32 {
 // shadow ray for the sun and one per area light) goes through one call site of
 // `traverse`: llvmpipe inlines every call, and a second copy of the traversal loop
 // halved the kernel's speed.
-fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u32) -> Radiance {
+// `time` is the sample's warped shutter fraction: moving meshes are placed there, for the
+// camera ray and its shadow rays alike.
+fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u32, time: f32) -> Radiance {
     var ray = make_traversal_ray(origin, direction);
     let light_count = select(0u, frame.light_count, (SCENE_LIGHTS & 1u) != 0u);
     var tmax = NO_HIT_DISTANCE;
@@ -56,7 +58,7 @@ fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u
     // What the current shadow ray adds if nothing blocks it.
     var unoccluded = vec3<f32>(0.0);
     loop {
-        let hit = traverse(ray, tmax, any_hit);
+        let hit = trace_scene(ray, tmax, any_hit, time);
         if stage == 0u {
             t = hit.t;
             primitive = hit.primitive;
@@ -74,9 +76,9 @@ fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u
             if primitive == MISS {
                 return Radiance(frame.sky.xyz, NO_HIT_DISTANCE, MISS);
             }
-            let tri = triangles[primitive];
-            let material = materials[tri.material];
-            n = normalize(cross(tri.e1, tri.e2));
+            let surface = surface_at(primitive, time);
+            let material = materials[surface.material];
+            n = normalize(surface.normal);
             if dot(n, ray.direction) > 0.0 {
                 n = -n;
             }
@@ -155,7 +157,7 @@ fn render(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invocati
     let time = camera.open * (1.0 - w) + camera.close * w;
     let cam = camera_at(w, time);
     let ray = generate_ray(vec2<f32>(f32(x) + jitter.x, f32(y) + jitter.y), cam);
-    let r = radiance(ray.origin, ray.direction, pixel, s);
+    let r = radiance(ray.origin, ray.direction, pixel, s, w);
     if s == 0u {
         accum[local] = vec4<f32>(r.rgb, r.t);
         first_hit[local] = r.primitive;
@@ -175,6 +177,7 @@ fn trace_rays(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
     }
     let r = trace_rays_in[i];
     let ray = make_traversal_ray(r.origin, r.direction);
-    let hit = traverse(ray, r.tmax, r.any_hit != 0u);
+    // The ray list carries no time: moving meshes at the shutter's opening.
+    let hit = trace_scene(ray, r.tmax, r.any_hit != 0u, 0.0);
     trace_hits_out[i] = TraceHit(hit.primitive, hit.t, 0u, 0u);
 }

@@ -137,7 +137,9 @@ var<workgroup> wg_stack: array<vec2<u32>, WORKGROUP_STACK_ENTRIES>;
 // The invocation's slice: local_invocation_index, set by each entry point.
 var<private> lane: u32;
 
-fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool) -> Hit {
+// `node_base` and `triangle_base` place one tree in the concatenated `nodes` and
+// `triangles` (0 and 0 for the static tree); the hit's primitive is relative to the tree.
+fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, triangle_base: u32) -> Hit {
     // An empty scene is one all-zero node: no child is ever hit.
     var hit = Hit(tmax_in, MISS);
     let stack_base = lane * STACK_SIZE;
@@ -150,7 +152,7 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool) -> Hit {
             let local = firstLeadingBit(primitive_group.y);
             primitive_group.y &= ~(1u << local);
             let id = primitive_group.x + local;
-            let t = intersect_triangle(triangles[id], ray, hit.t);
+            let t = intersect_triangle(triangles[triangle_base + id], ray, hit.t);
             if t < hit.t {
                 hit.t = t;
                 hit.primitive = id;
@@ -176,7 +178,7 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool) -> Hit {
             let slot_index = (child_index_offset - 24u) ^ (ray.oct_inv4 & 0xffu);
             let relative_index = countOneBits(hits_imask & ~(0xffffffffu << slot_index));
             let child = child_index_base + relative_index;
-            let node = intersect_node(child, ray, hit.t);
+            let node = intersect_node(node_base + child, ray, hit.t);
             current_group = vec2<u32>(node.y, (node.x & 0xff000000u) | node.w);
             primitive_group = vec2<u32>(node.z, node.x & 0x00ffffffu);
         } else {
@@ -193,4 +195,117 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool) -> Hit {
         }
     }
     return hit;
+}
+
+// The instance's matrices at warped shutter fraction x: `nearest` takes entry
+// floor(x·(N−1) + ½); `linear` blends the two neighbours element-wise and inverts the
+// blend (affine_inverse). CPU twin: crates/render/src/instance.rs Instance::at.
+fn instance_at(inst: InstanceRecord, x_in: f32) -> InstanceEntry {
+    let n = inst.entry_count;
+    if n == 1u {
+        return instance_entries[inst.entry_base];
+    }
+    let scaled = clamp(x_in, 0.0, 1.0) * f32(n - 1u);
+    if inst.lookup == LOOKUP_LINEAR {
+        let i0 = min(u32(floor(scaled)), n - 2u);
+        let w = scaled - f32(i0);
+        let a = instance_entries[inst.entry_base + i0].world_from_object;
+        let b = instance_entries[inst.entry_base + i0 + 1u].world_from_object;
+        let m = a * (1.0 - w) + b * w;
+        return InstanceEntry(m, affine_inverse(m));
+    }
+    let i = min(u32(floor(scaled + 0.5)), n - 1u);
+    return instance_entries[inst.entry_base + i];
+}
+
+// The inverse of an affine matrix by cofactors: rows (c1 × c2, c2 × c0, c0 × c1)/det of
+// the linear part's columns, translation −L⁻¹·t. CPU twin: instance.rs affine_inverse.
+fn affine_inverse(m: mat4x4<f32>) -> mat4x4<f32> {
+    let c0 = m[0].xyz;
+    let c1 = m[1].xyz;
+    let c2 = m[2].xyz;
+    let inv_det = 1.0 / dot(c0, cross(c1, c2));
+    let r0 = cross(c1, c2) * inv_det;
+    let r1 = cross(c2, c0) * inv_det;
+    let r2 = cross(c0, c1) * inv_det;
+    let l = transpose(mat3x3<f32>(r0, r1, r2));
+    let t = -(l * m[3].xyz);
+    return mat4x4<f32>(vec4<f32>(l[0], 0.0), vec4<f32>(l[1], 0.0), vec4<f32>(l[2], 0.0), vec4<f32>(t, 1.0));
+}
+
+// True when the ray meets the instance's box before tmax (a slab test on the ray's safe
+// inverse direction; an inverted box would only swap its slabs, hence the check). CPU twin: Instance::hit_by.
+fn hits_instance(inst: InstanceRecord, ray: TraversalRay, tmax: f32) -> bool {
+    let t0 = (inst.bounds_min - ray.origin) * ray.inv_direction;
+    let t1 = (inst.bounds_max - ray.origin) * ray.inv_direction;
+    let near = min(t0, t1);
+    let far = max(t0, t1);
+    let enter = max(max(max(near.x, near.y), near.z), 0.0);
+    let exit = min(min(min(far.x, far.y), far.z), tmax);
+    // An empty box (the placeholder of a scene without instances) is never met.
+    return enter <= exit && all(inst.bounds_min <= inst.bounds_max);
+}
+
+// The scene's closest (or any) hit at warped shutter fraction `time`: the static tree,
+// then each moving instance whose box the ray meets, its ray in object space (origin and
+// direction by object_from_world, not renormalised, so t carries over). The one call
+// site of `traverse` (see radiance). Primitive: the global slot. A static scene's kernel
+// (SCENE_INSTANCES = 0) runs the loop once, on the static tree.
+fn trace_scene(ray: TraversalRay, tmax: f32, any_hit: bool, time: f32) -> Hit {
+    var hit = Hit(tmax, MISS);
+    let levels = select(1u, 1u + arrayLength(&instances), SCENE_INSTANCES != 0u);
+    for (var level = 0u; level < levels; level += 1u) {
+        var level_ray = ray;
+        var node_base = 0u;
+        var triangle_base = 0u;
+        var slot_base = 0u;
+        if level > 0u {
+            let inst = instances[level - 1u];
+            if !hits_instance(inst, ray, hit.t) {
+                continue;
+            }
+            let m = instance_at(inst, time).object_from_world;
+            level_ray = make_traversal_ray((m * vec4<f32>(ray.origin, 1.0)).xyz, (m * vec4<f32>(ray.direction, 0.0)).xyz);
+            node_base = inst.node_base;
+            triangle_base = inst.triangle_base;
+            slot_base = inst.slot_base;
+        }
+        let h = traverse(level_ray, hit.t, any_hit, node_base, triangle_base);
+        if h.primitive != MISS {
+            hit = Hit(h.t, slot_base + h.primitive);
+            if any_hit {
+                break;
+            }
+        }
+    }
+    return hit;
+}
+
+// A hit surface: its material index and its unnormalised world-space geometric normal.
+struct Surface {
+    material: u32,
+    normal: vec3<f32>,
+}
+
+// The surface of global slot `primitive` at shutter fraction `time`: a static triangle's
+// e1 × e2, or a moving instance's (M·e1) × (M·e2) with M its world_from_object then.
+// CPU twin: cpu.rs surface.
+fn surface_at(primitive: u32, time: f32) -> Surface {
+    if SCENE_INSTANCES != 0u && primitive >= instances[0].slot_base {
+        var k = 0u;
+        let count = arrayLength(&instances);
+        for (var i = 1u; i < count; i += 1u) {
+            if instances[i].slot_base <= primitive {
+                k = i;
+            }
+        }
+        let inst = instances[k];
+        let tri = triangles[inst.triangle_base + primitive - inst.slot_base];
+        let m = instance_at(inst, time).world_from_object;
+        let e1 = (m * vec4<f32>(tri.e1, 0.0)).xyz;
+        let e2 = (m * vec4<f32>(tri.e2, 0.0)).xyz;
+        return Surface(inst.material, cross(e1, e2));
+    }
+    let tri = triangles[primitive];
+    return Surface(tri.material, cross(tri.e1, tri.e2));
 }

@@ -29,7 +29,6 @@ pub fn is_bad_input(e: &RenderError) -> bool {
         | RenderError::Camera(_)
         | RenderError::ExactUnsupported { .. }
         | RenderError::FrameSize { .. }
-        | RenderError::MovingMeshesOnGpu { .. }
         | RenderError::Settings(_) => true,
         RenderError::NoAdapter(_) | RenderError::Gpu(_) => false,
     }

@@ -58,13 +58,6 @@ pub enum RenderError {
         /// The image settings' size.
         image: (u32, u32),
     },
-    /// A scene with moving meshes sent to the GPU path, which does not trace instances
-    /// yet: the CPU reference renders them.
-    #[error("GPU: {count} moving mesh(es) ([[mesh.keys]]) render on the CPU reference only so far; rerun with --cpu")]
-    MovingMeshesOnGpu {
-        /// Moving meshes in the scene.
-        count: usize,
-    },
     /// Bad render settings.
     #[error("settings: {0}")]
     Settings(String),

@@ -165,7 +165,7 @@ impl Instance {
                 let i0 = (scaled.floor() as usize).min(n - 2);
                 let w = scaled - i0 as f32;
                 let m = self.world_from_object[i0] * (1.0 - w) + self.world_from_object[i0 + 1] * w;
-                (m, m.inverse())
+                (m, affine_inverse(&m))
             }
             _ => {
                 let i = ((scaled + 0.5).floor() as usize).min(n - 1);
@@ -186,6 +186,102 @@ impl Instance {
         let enter = near.x.max(near.y).max(near.z).max(0.0);
         let exit = far.x.min(far.y).min(far.z).min(tmax);
         enter <= exit
+    }
+}
+
+/// The inverse of an affine matrix by cofactors, as `affine_inverse` of traverse.wgsl
+/// computes it: rows (c₁ × c₂, c₂ × c₀, c₀ × c₁)/det of the linear part's columns cᵢ, and
+/// the translation −L⁻¹·t.
+pub(crate) fn affine_inverse(m: &Mat4) -> Mat4 {
+    let (c0, c1, c2) = (
+        m.x_axis.truncate(),
+        m.y_axis.truncate(),
+        m.z_axis.truncate(),
+    );
+    let r0 = c1.cross(c2);
+    let r1 = c2.cross(c0);
+    let r2 = c0.cross(c1);
+    let inv_det = 1.0 / c0.dot(r0);
+    let (r0, r1, r2) = (r0 * inv_det, r1 * inv_det, r2 * inv_det);
+    let l = glam::Mat3::from_cols(r0, r1, r2).transpose();
+    let t = -(l * m.w_axis.truncate());
+    Mat4::from_cols(
+        l.x_axis.extend(0.0),
+        l.y_axis.extend(0.0),
+        l.z_axis.extend(0.0),
+        t.extend(1.0),
+    )
+}
+
+/// The shader's view of the instances: concatenated nodes and triangles (the static
+/// tree's first, then each BLAS's) and the records and entries of `common.wgsl`. A scene
+/// without instances gets one placeholder record whose box is empty.
+pub(crate) struct GpuInstances {
+    /// Every tree's nodes, the static tree's first.
+    pub nodes: Vec<obvhs::cwbvh::node::CwBvhNode>,
+    /// Every tree's triangles, the static triangles first.
+    pub triangles: Vec<Triangle>,
+    /// One record per instance (or the placeholder).
+    pub records: Vec<crate::layout::InstanceRecord>,
+    /// Every instance's entries.
+    pub entries: Vec<crate::layout::InstanceEntry>,
+}
+
+impl GpuInstances {
+    /// Pack `scene`'s trees and instances.
+    pub fn new(scene: &crate::scene::Scene) -> GpuInstances {
+        let mut nodes = scene.bvh.nodes.clone();
+        let mut triangles = scene.triangles.clone();
+        let mut bases = Vec::new();
+        for blas in &scene.blases {
+            bases.push((nodes.len() as u32, triangles.len() as u32));
+            nodes.extend_from_slice(&blas.bvh.nodes);
+            triangles.extend_from_slice(&blas.triangles);
+        }
+        let mut records = Vec::new();
+        let mut entries = Vec::new();
+        for inst in &scene.instances {
+            let (node_base, triangle_base) = bases[inst.blas];
+            records.push(crate::layout::InstanceRecord {
+                bounds_min: inst.bounds_min.to_array(),
+                entry_base: entries.len() as u32,
+                bounds_max: inst.bounds_max.to_array(),
+                entry_count: inst.world_from_object.len() as u32,
+                node_base,
+                triangle_base,
+                slot_base: inst.slot_base,
+                material: inst.material,
+                lookup: match inst.lookup {
+                    Lookup::Linear => crate::layout::CameraLookup::Linear as u32,
+                    _ => crate::layout::CameraLookup::Nearest as u32,
+                },
+                ..Default::default()
+            });
+            entries.extend(
+                inst.world_from_object
+                    .iter()
+                    .zip(&inst.object_from_world)
+                    .map(|(w, o)| crate::layout::InstanceEntry {
+                        world_from_object: w.to_cols_array_2d(),
+                        object_from_world: o.to_cols_array_2d(),
+                    }),
+            );
+        }
+        if records.is_empty() {
+            records.push(crate::layout::InstanceRecord {
+                bounds_min: [f32::MAX; 3],
+                bounds_max: [f32::MIN; 3],
+                entry_count: 1,
+                slot_base: crate::layout::MISS,
+                ..Default::default()
+            });
+        }
+        GpuInstances {
+            nodes,
+            triangles,
+            records,
+            entries,
+        }
     }
 }
 
@@ -229,6 +325,13 @@ mod tests {
         let (m, inv) = i.at(0.25);
         assert!((m.w_axis.truncate() - Vec3::new(2.5, 0.0, -5.0)).length() < 1e-6);
         assert!((m * inv - Mat4::IDENTITY).abs_diff_eq(Mat4::ZERO, 1e-6));
+        let r = Mat4::from_scale_rotation_translation(
+            Vec3::new(2.0, 0.5, 3.0),
+            glam::Quat::from_rotation_y(0.7),
+            Vec3::new(1.0, -2.0, 3.0),
+        );
+        let err = affine_inverse(&r) * r - Mat4::IDENTITY;
+        assert!(err.abs_diff_eq(Mat4::ZERO, 1e-6), "{err}");
         let n = instance(Lookup::Nearest);
         assert_eq!(n.at(0.3).0.w_axis.x, 5.0);
         assert!(i.bounds_min.x <= -1.0 && i.bounds_max.x >= 11.0);

@@ -104,6 +104,52 @@ pub struct Triangle {
 }
 const _: () = assert!(size_of::<Triangle>() == 48);
 
+/// One moving mesh as the shader reads it (`Instance` in common.wgsl): its render-space
+/// motion-bounded box, its entries in `instance_entries`, its tree's first node and
+/// triangle in the concatenated `nodes` and `triangles`, its first global slot, its
+/// material and its lookup (`CameraLookup::Nearest` or `Linear`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct InstanceRecord {
+    /// Smallest corner of the motion bounds (render space).
+    pub bounds_min: [f32; 3],
+    /// First entry in `instance_entries`.
+    pub entry_base: u32,
+    /// Largest corner of the motion bounds.
+    pub bounds_max: [f32; 3],
+    /// Number of entries (≥ 1).
+    pub entry_count: u32,
+    /// The tree's root in `nodes` (node index).
+    pub node_base: u32,
+    /// The tree's first triangle in `triangles`.
+    pub triangle_base: u32,
+    /// Global slot of the tree's triangle 0 (after the static triangles').
+    pub slot_base: u32,
+    /// Material index.
+    pub material: u32,
+    /// `CameraLookup` code: nearest or linear.
+    pub lookup: u32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// Padding.
+    pub _pad2: u32,
+}
+const _: () = assert!(size_of::<InstanceRecord>() == 64);
+
+/// One entry of an instance's table (`InstanceEntry` in common.wgsl): world_from_object
+/// relative to the render origin and its inverse, column-major.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct InstanceEntry {
+    /// world_from_object columns.
+    pub world_from_object: [[f32; 4]; 4],
+    /// object_from_world columns.
+    pub object_from_world: [[f32; 4]; 4],
+}
+const _: () = assert!(size_of::<InstanceEntry>() == 128);
+
 /// Diffuse albedo and emission (w unused).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]

@@ -7,10 +7,12 @@ use std::num::NonZeroU64;
 use obvhs::cwbvh::node::CwBvhNode;
 use wgpu::util::DeviceExt;
 
+use crate::instance::GpuInstances;
 use crate::layout::{
     self, CameraEntry, CameraParams, ExactKey, FrameParams, PassParams, TraceHit, TraceRay,
     Triangle,
 };
+use crate::layout::{InstanceEntry, InstanceRecord};
 use crate::scene::Scene;
 use crate::twin::CameraTwin;
 
@@ -101,23 +103,30 @@ fn uniform_buffer(device: &wgpu::Device, label: &str, bytes: &[u8]) -> wgpu::Buf
 /// A binding of a group: (WGSL name, `@binding(n)`).
 pub(crate) type Binding = (&'static str, u32);
 
-/// `@group(0)`: the scene (BVH nodes, triangles in leaf order, materials, area lights).
+/// `@group(0)`: the scene (BVH nodes, triangles in leaf order, materials, area lights,
+/// and the moving meshes: every object-space tree's nodes and triangles follow the
+/// static tree's in `nodes` and `triangles`, with the instance records and their table
+/// entries, `crate::instance`).
 pub(crate) struct SceneGroup {
     nodes: wgpu::Buffer,
     triangles: wgpu::Buffer,
     materials: wgpu::Buffer,
     lights: wgpu::Buffer,
+    instances: wgpu::Buffer,
+    instance_entries: wgpu::Buffer,
 }
 
 impl SceneGroup {
     /// `@group(0)`.
     pub const GROUP: u32 = 0;
     /// (WGSL name, binding).
-    pub const BINDINGS: [Binding; 4] = [
+    pub const BINDINGS: [Binding; 6] = [
         ("nodes", 0),
         ("triangles", 1),
         ("materials", 2),
         ("lights", 3),
+        ("instances", 4),
+        ("instance_entries", 5),
     ];
 
     pub fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
@@ -130,17 +139,22 @@ impl SceneGroup {
                 storage_entry(b[1].1, true, size_of_u64::<Triangle>()),
                 storage_entry(b[2].1, true, size_of_u64::<layout::Material>()),
                 storage_entry(b[3].1, true, size_of_u64::<layout::AreaLight>()),
+                storage_entry(b[4].1, true, size_of_u64::<InstanceRecord>()),
+                storage_entry(b[5].1, true, size_of_u64::<InstanceEntry>()),
             ],
         )
     }
 
     /// Upload a scene's buffers.
     pub fn upload(device: &wgpu::Device, scene: &Scene) -> SceneGroup {
+        let packed = GpuInstances::new(scene);
         SceneGroup {
-            nodes: storage_buffer(device, "cwbvh nodes", &scene.bvh.nodes),
-            triangles: storage_buffer(device, "triangles", &scene.triangles),
+            nodes: storage_buffer(device, "cwbvh nodes", &packed.nodes),
+            triangles: storage_buffer(device, "triangles", &packed.triangles),
             materials: storage_buffer(device, "materials", &scene.materials),
             lights: storage_buffer(device, "lights", &scene.lights),
+            instances: storage_buffer(device, "instances", &packed.records),
+            instance_entries: storage_buffer(device, "instance entries", &packed.entries),
         }
     }
 
@@ -155,6 +169,8 @@ impl SceneGroup {
                 (b[1].1, self.triangles.as_entire_binding()),
                 (b[2].1, self.materials.as_entire_binding()),
                 (b[3].1, self.lights.as_entire_binding()),
+                (b[4].1, self.instances.as_entire_binding()),
+                (b[5].1, self.instance_entries.as_entire_binding()),
             ],
         )
     }

@@ -101,6 +101,7 @@ fn override_defaults_are_the_host_values() {
         ("RENDER_MODE", RenderMode::default() as u32),
         ("CAMERA_LOOKUP", CameraLookup::default() as u32),
         ("SCENE_LIGHTS", LightSet::ALL.bits()),
+        ("SCENE_INSTANCES", 1),
     ] {
         assert_eq!(
             override_default(&m, name),
@@ -120,6 +121,7 @@ fn override_defaults_are_the_host_values() {
         [
             "CAMERA_LOOKUP",
             "RENDER_MODE",
+            "SCENE_INSTANCES",
             "SCENE_LIGHTS",
             "TRACE_WORKGROUP",
             "WORKGROUP_X",

@@ -59,16 +59,6 @@ struct Bound<'a> {
     stride: u64,
 }
 
-/// The GPU path does not trace moving meshes yet: refuse them, naming `--cpu`.
-pub(crate) fn refuse_moving(scene: &crate::scene::Scene) -> Result<(), RenderError> {
-    if scene.has_moving_meshes() {
-        return Err(RenderError::MovingMeshesOnGpu {
-            count: scene.instance_count(),
-        });
-    }
-    Ok(())
-}
-
 impl GpuRenderer {
     /// [`GpuRenderer::render`] on an uploaded scene.
     ///
@@ -82,7 +72,6 @@ impl GpuRenderer {
         job: &RenderJob,
         progress: &mut dyn FnMut(u64, u64),
     ) -> Result<Image, RenderError> {
-        refuse_moving(job.scene())?;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let (scene, settings) = (job.scene(), *job.settings());
         let camera = CameraTwin::new(job.camera(), scene.origin());
@@ -93,6 +82,7 @@ impl GpuRenderer {
                 area: !scene.lights.is_empty(),
                 sun: scene.sun.is_some(),
             },
+            instances: scene.has_moving_meshes(),
         };
         let frame = FrameGroup::upload(device, &frame_params(job, prepared.node_count), &camera);
         let limits = device.limits();

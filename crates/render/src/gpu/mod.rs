@@ -28,8 +28,6 @@ use crate::scene::Scene;
 pub struct PreparedScene {
     bind_group: wgpu::BindGroup,
     node_count: u32,
-    /// Moving meshes of the scene (refused by the kernels for now).
-    moving: usize,
     _buffers: SceneGroup,
 }
 
@@ -80,7 +78,6 @@ impl GpuRenderer {
         PreparedScene {
             bind_group: buffers.bind(device, &self.layouts.scene),
             node_count: scene.bvh.nodes.len() as u32,
-            moving: scene.instance_count(),
             _buffers: buffers,
         }
     }
@@ -91,8 +88,7 @@ impl GpuRenderer {
     /// `progress(done, total)` counts pixel samples and is called after each submission.
     ///
     /// # Errors
-    /// `RenderError::Gpu` on a device error; `RenderError::MovingMeshesOnGpu` for a scene
-    /// with moving meshes (the CPU reference renders them).
+    /// `RenderError::Gpu` on a device error.
     pub fn render(
         &self,
         device: &wgpu::Device,

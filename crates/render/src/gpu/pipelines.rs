@@ -34,6 +34,9 @@ pub struct PipelineKey {
     pub lookup: CameraLookup,
     /// `SCENE_LIGHTS`.
     pub lights: LightSet,
+    /// `SCENE_INSTANCES`: the scene has moving meshes (false: the kernel traverses the
+    /// static tree only, as before instances existed).
+    pub instances: bool,
 }
 
 impl PipelineKey {
@@ -42,6 +45,8 @@ impl PipelineKey {
         mode: RenderMode::Shade,
         lookup: CameraLookup::Nearest,
         lights: LightSet::ALL,
+        // The general kernel: a static scene's placeholder instance has an empty box.
+        instances: true,
     };
 }
 
@@ -68,6 +73,7 @@ fn create_pipeline(
         ("RENDER_MODE", f64::from(key.mode as u32)),
         ("CAMERA_LOOKUP", f64::from(key.lookup as u32)),
         ("SCENE_LIGHTS", f64::from(key.lights.bits())),
+        ("SCENE_INSTANCES", f64::from(u32::from(key.instances))),
     ];
     device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
         label: Some(entry),

@@ -13,8 +13,8 @@ impl GpuRenderer {
     /// [`crate::Scene::original_index`]).
     ///
     /// # Errors
-    /// `RenderError::Gpu` on a device error; `RenderError::MovingMeshesOnGpu` for a scene
-    /// with moving meshes (the CPU reference traces them).
+    /// `RenderError::Gpu` on a device error. Moving meshes are placed at the shutter's
+    /// opening (a `TraceRay` carries no time), as [`crate::trace_rays_cpu`] does.
     pub fn trace_rays(
         &self,
         device: &wgpu::Device,
@@ -22,11 +22,6 @@ impl GpuRenderer {
         prepared: &PreparedScene,
         rays: &[TraceRay],
     ) -> Result<Vec<TraceHit>, RenderError> {
-        if prepared.moving > 0 {
-            return Err(RenderError::MovingMeshesOnGpu {
-                count: prepared.moving,
-            });
-        }
         if rays.is_empty() {
             return Ok(Vec::new());
         }

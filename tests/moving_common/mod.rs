@@ -1,0 +1,188 @@
+//! Shared by the moving-mesh tests (CPU and GPU): scenes with moving teapots and a
+//! brute-force oracle that places every mesh at a ray's exact f64 time.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use glam::DVec3;
+use shutter_core::scene::{parse_scene, SceneDesc};
+use shutter_render::sampling::{sample_1d, sample_2d, DIM_PIXEL, DIM_TIME};
+use shutter_render::twin::CameraTwin;
+use shutter_render::{load_obj_triangles, FrameCamera, Image, Scene};
+
+pub fn meshes() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/meshes")
+}
+
+pub fn scene(text: &str) -> SceneDesc {
+    let text = text.replace("MESHES", &meshes().display().to_string());
+    parse_scene(&text, Path::new("moving.toml")).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A static camera; a teapot translating, one spinning 360° about y in four keys, one
+/// scaling; all three share one OBJ file (one object-space BVH).
+pub const THREE_MOVERS: &str = r#"
+[image]
+width = 96
+height = 64
+spp = 1
+
+[camera]
+scheme = "trs-slerp"
+shutter = [0.0, 1.0]   # one camera key: the default shutter would be [0, 0]
+[[camera.keys]]
+time = 0.0
+eye = [0.0, 0.5, 9.0]
+look = [0.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov = 45.0
+
+[[mesh]]
+path = "MESHES/teapot.obj"
+[[mesh.keys]]
+time = 0.0
+scale = [0.12, 0.12, 0.12]
+translate = [-3.5, 1.2, 0.0]
+[[mesh.keys]]
+time = 1.0
+scale = [0.12, 0.12, 0.12]
+translate = [-1.5, 1.6, 0.0]
+
+[[mesh]]
+path = "MESHES/teapot.obj"
+scheme = "trs-slerp"
+[[mesh.keys]]
+time = 0.0
+scale = [0.13, 0.13, 0.13]
+translate = [1.8, 0.9, 0.0]
+[[mesh.keys]]
+time = 0.3333333333333333
+scale = [0.13, 0.13, 0.13]
+rotate = { axis = [0.0, 1.0, 0.0], degrees = 120.0 }
+translate = [1.8, 0.9, 0.0]
+[[mesh.keys]]
+time = 0.6666666666666666
+scale = [0.13, 0.13, 0.13]
+rotate = { axis = [0.0, 1.0, 0.0], degrees = 240.0 }
+translate = [1.8, 0.9, 0.0]
+[[mesh.keys]]
+time = 1.0
+scale = [0.13, 0.13, 0.13]
+rotate = { axis = [0.0, 1.0, 0.0], degrees = 360.0 }
+translate = [1.8, 0.9, 0.0]
+
+[[mesh]]
+path = "MESHES/teapot.obj"
+[[mesh.keys]]
+time = 0.0
+scale = [0.06, 0.06, 0.06]
+translate = [0.0, -1.6, 1.0]
+[[mesh.keys]]
+time = 1.0
+scale = [0.16, 0.12, 0.16]
+translate = [0.0, -1.6, 1.0]
+
+[[mesh]]
+path = "MESHES/floor.obj"
+scale = [6.0, 1.0, 6.0]
+translate = [0.0, -2.5, 0.0]
+
+[sun]
+direction = [0.3, 1.0, 0.8]
+irradiance = [2.0, 2.0, 2.0]
+[sky]
+radiance = [0.3, 0.4, 0.5]
+"#;
+
+/// Möller–Trumbore in f64: t if 0 < t < tmax.
+pub fn intersect(o: DVec3, d: DVec3, t: &[DVec3; 3], tmax: f64) -> Option<f64> {
+    let (e1, e2) = (t[1] - t[0], t[2] - t[0]);
+    let p = d.cross(e2);
+    let det = e1.dot(p);
+    if det == 0.0 {
+        return None;
+    }
+    let s = o - t[0];
+    let u = s.dot(p) / det;
+    let q = s.cross(e1);
+    let v = d.dot(q) / det;
+    let h = e2.dot(q) / det;
+    (u >= 0.0 && v >= 0.0 && u + v <= 1.0 && h > 0.0 && h < tmax).then_some(h)
+}
+
+/// The oracle's verdict on one image: pixels whose sample-0 input triangle equals the
+/// oracle's at the ray's time, equals it with every mesh at the shutter's opening, and
+/// pixels whose oracle hit is on a mover (inputs below `movers`), of `pixels`.
+pub struct Verdict {
+    pub same: usize,
+    pub same_at_open: usize,
+    pub moving_hits: usize,
+    pub pixels: usize,
+}
+
+/// Rebuild each pixel's sample-0 ray (as the render kernel and `render_cpu` do), find its
+/// time, and intersect every triangle of every mesh placed at that time in f64.
+pub fn oracle(
+    desc: &SceneDesc,
+    scene: &Scene,
+    camera: &FrameCamera,
+    image: &Image,
+    movers: u32,
+) -> Verdict {
+    let s = &desc.image;
+    let twin = CameraTwin::new(camera, scene.origin());
+    let objects: Vec<_> = desc
+        .meshes
+        .iter()
+        .map(|m| load_obj_triangles(&m.path).unwrap())
+        .collect();
+    let (open, close) = (desc.camera.shutter.open, desc.camera.shutter.close);
+    let (mut same, mut same_at_open, mut moving_hits) = (0usize, 0usize, 0usize);
+    for y in 0..s.height {
+        for x in 0..s.width {
+            let pixel = y * s.width + x;
+            let jitter = sample_2d(pixel, 0, DIM_PIXEL, s.seed);
+            let u = sample_1d(pixel, 0, DIM_TIME, s.seed);
+            let w = twin.row_fraction(y, twin.warp(u));
+            let ray = twin.generate_ray(
+                [x as f32 + jitter[0], y as f32 + jitter[1]],
+                twin.sample_row(u, y),
+                s.width,
+                s.height,
+            );
+            let time = open * (1.0 - f64::from(w)) + close * f64::from(w);
+            let (o, d) = (
+                ray.origin.as_dvec3() + scene.origin(),
+                ray.direction.as_dvec3(),
+            );
+            let oracle = |time: f64| {
+                let (mut best, mut hit, mut index) = (f64::INFINITY, u32::MAX, 0u32);
+                for (mesh, tris) in desc.meshes.iter().zip(&objects) {
+                    let m = mesh
+                        .motion
+                        .as_ref()
+                        .map_or(mesh.world_from_object, |p| p.world_from_object(time));
+                    for t in tris {
+                        let w = t.map(|p| m.transform_point3(p));
+                        if let Some(h) = intersect(o, d, &w, best) {
+                            (best, hit) = (h, index);
+                        }
+                        index += 1;
+                    }
+                }
+                hit
+            };
+            let hit = oracle(time);
+            let got = image.primitive[pixel as usize];
+            same += usize::from(got == hit);
+            same_at_open += usize::from(got == oracle(open));
+            moving_hits += usize::from(hit < movers);
+        }
+    }
+    Verdict {
+        same,
+        same_at_open,
+        moving_hits,
+        pixels: (s.width * s.height) as usize,
+    }
+}
