@@ -58,3 +58,178 @@ fn gpu_equals_cpu_for_moving_meshes() {
         );
     }
 }
+
+/// A small emitter (0.1 wide, 1 tall, facing the camera) moving in a straight line from
+/// x = −2 to x = 2 under a still camera: its streak starts and ends where the closed-form
+/// projection of its edges at the shutter's ends puts them, within a pixel, and stays in
+/// the emitter's rows (horizontal).
+#[test]
+fn a_moving_emitter_streaks_as_the_closed_form_says() {
+    let (w, h, fov_deg, d) = (128u32, 64u32, 40.0f64, 10.0f64);
+    let text = format!(
+        r#"
+[image]
+width = {w}
+height = {h}
+spp = 256
+[camera]
+shutter = [0.0, 1.0]
+[[camera.keys]]
+time = 0.0
+eye = [0.0, 0.0, {d}]
+look = [0.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov = {fov_deg}
+[[mesh]]
+path = "MESHES/floor.obj"
+albedo = [0.0, 0.0, 0.0]
+emission = [4.0, 4.0, 4.0]
+[[mesh.keys]]
+time = 0.0
+scale = [0.05, 1.0, 0.5]
+rotate = {{ axis = [1.0, 0.0, 0.0], degrees = 90.0 }}
+translate = [-2.0, 0.0, 0.0]
+[[mesh.keys]]
+time = 1.0
+scale = [0.05, 1.0, 0.5]
+rotate = {{ axis = [1.0, 0.0, 0.0], degrees = 90.0 }}
+translate = [2.0, 0.0, 0.0]
+"#
+    );
+    let desc = scene(&text);
+    let scene = Scene::load(&desc).unwrap();
+    let camera = FrameCamera::new(&desc.camera, w, h).unwrap();
+    let image = render_gpu(&scene, &camera, &desc.image);
+    // Raster x of a world x at depth d: (X/(d·tan(fov/2)·aspect) + 1)·W/2.
+    let tan_half = (fov_deg.to_radians() / 2.0).tan();
+    let aspect = f64::from(w) / f64::from(h);
+    let raster_x = |x: f64| (x / (d * tan_half * aspect) + 1.0) * f64::from(w) / 2.0;
+    let raster_y = |y: f64| (1.0 - y / (d * tan_half)) * f64::from(h) / 2.0;
+    let lit = |x: u32, y: u32| image.rgb[(y * w + x) as usize][0] > 0.0;
+    let row = raster_y(0.0).floor() as u32;
+    let columns: Vec<u32> = (0..w).filter(|&x| lit(x, row)).collect();
+    let rows: Vec<u32> = (0..h).filter(|&y| (0..w).any(|x| lit(x, y))).collect();
+    let (left, right) = (columns[0], *columns.last().unwrap());
+    let (expect_left, expect_right) = (raster_x(-2.05).floor(), raster_x(2.05).floor());
+    let (top, bottom) = (rows[0], *rows.last().unwrap());
+    let (expect_top, expect_bottom) = (raster_y(0.5).floor(), raster_y(-0.5).floor());
+    eprintln!(
+        "streak columns {left}..={right} (closed form {expect_left}..={expect_right}), rows {top}..={bottom} (closed form {expect_top}..={expect_bottom})"
+    );
+    assert_eq!(
+        columns.len() as u32,
+        right - left + 1,
+        "the streak has gaps"
+    );
+    for (got, want) in [
+        (left, expect_left),
+        (right, expect_right),
+        (top, expect_top),
+        (bottom, expect_bottom),
+    ] {
+        assert!((f64::from(got) - want).abs() <= 1.0, "{got} vs {want}");
+    }
+    // Away from its ends, every point of the streak sees the emitter for q/L of the
+    // shutter (q = 0.1 its width, L = 4 its travel): brightness emission·q/L.
+    let mid: Vec<f32> = (left + 4..right - 4)
+        .map(|x| image.rgb[(row * w + x) as usize][0])
+        .collect();
+    let mean = mid.iter().sum::<f32>() / mid.len() as f32;
+    let expected = 4.0 * 0.1 / 4.0;
+    eprintln!("mean along the streak {mean}, closed form {expected}");
+    assert!(
+        (f64::from(mean) - expected).abs() < 0.25 * expected,
+        "{mean} vs {expected}"
+    );
+}
+
+/// A moving mesh far outside the static tree's bounds, and the same scene 1e5 from the
+/// origin: both render; the far copy hits the same triangles as the near one for ≥ 99.9%
+/// of the primary rays, with no sky pixels through cracks.
+#[test]
+fn far_moving_meshes_render_without_cracks() {
+    let render_at = |offset: f64| {
+        let text = format!(
+            r#"
+[image]
+width = 96
+height = 64
+spp = 4
+[camera]
+shutter = [0.0, 1.0]
+[[camera.keys]]
+time = 0.0
+eye = [{e0}, 2.0, 12.0]
+look = [{l0}, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov = 40.0
+[[camera.keys]]
+time = 1.0
+eye = [{e1}, 2.0, 12.0]
+look = [{l1}, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov = 40.0
+[[mesh]]
+path = "MESHES/floor.obj"
+scale = [1.0, 1.0, 1.0]
+translate = [{f}, -1.0, 0.0]
+[[mesh]]
+path = "MESHES/floor.obj"
+scale = [60.0, 1.0, 8.0]
+translate = [{g}, -1.2, 0.0]
+[[mesh]]
+path = "MESHES/teapot.obj"
+[[mesh.keys]]
+time = 0.0
+scale = [0.1, 0.1, 0.1]
+translate = [{a}, 0.0, 0.0]
+[[mesh.keys]]
+time = 1.0
+scale = [0.1, 0.1, 0.1]
+rotate = {{ axis = [0.0, 1.0, 0.0], degrees = 60.0 }}
+translate = [{b}, 0.0, 0.0]
+[sun]
+direction = [0.3, 1.0, 0.5]
+irradiance = [2.0, 2.0, 2.0]
+[sky]
+radiance = [0.2, 0.3, 0.4]
+"#,
+            e0 = offset + 38.0,
+            e1 = offset + 42.0,
+            l0 = offset + 38.0,
+            l1 = offset + 42.0,
+            f = offset,
+            g = offset + 40.0,
+            a = offset + 39.0,
+            b = offset + 41.0,
+        );
+        let desc = scene(&text);
+        let scene = Scene::load(&desc).unwrap();
+        let camera = FrameCamera::new(&desc.camera, 96, 64).unwrap();
+        (
+            render_gpu(&scene, &camera, &desc.image),
+            render_cpu(&scene, &camera, &desc.image),
+        )
+    };
+    let (near, near_cpu) = render_at(0.0);
+    let (far, far_cpu) = render_at(1e5);
+    let on_teapot = near
+        .primitive
+        .iter()
+        .filter(|&&p| (4..4 + 992).contains(&p))
+        .count();
+    eprintln!("{on_teapot} pixels on the moving teapot, 40 units from the static floor");
+    assert!(on_teapot > 100, "{on_teapot}");
+    assert_eq!(same_primitive_fraction(&near, &near_cpu), 1.0);
+    let same = same_primitive_fraction(&near, &far);
+    eprintln!("1e5 from the origin: {same:.5} of the primary rays hit the same triangle");
+    assert!(same >= 0.999, "{same}");
+    let sky = |i: &shutter_render::Image| i.primitive.iter().filter(|&&p| p == u32::MAX).count();
+    assert_eq!(
+        sky(&near),
+        sky(&far),
+        "sky pixels near the origin and far from it"
+    );
+    assert_images_close("far-moving", &far, &near, 5e-3, 0.02, 0.005);
+    assert_images_close("far-moving-cpu", &far_cpu, &far, 2e-3, 0.01, 0.005);
+}
