@@ -6,7 +6,7 @@ mod gpu_common;
 mod moving_common;
 
 use gpu_common::{assert_images_close, render_cpu, render_gpu, same_primitive_fraction};
-use moving_common::{oracle, scene, THREE_MOVERS};
+use moving_common::{oracle, scene, tracking_shot, STILL, THREE_MOVERS};
 use shutter_render::{FrameCamera, Scene};
 
 /// The GPU's sample-0 hits equal the oracle's for ≥ 99.9% of the pixels on a scene with
@@ -232,4 +232,22 @@ radiance = [0.2, 0.3, 0.4]
     );
     assert_images_close("far-moving", &far, &near, 5e-3, 0.02, 0.005);
     assert_images_close("far-moving-cpu", &far_cpu, &far, 2e-3, 0.01, 0.005);
+}
+
+/// The tracking shot on the GPU: the teapot that moves with the camera renders as the
+/// still frame (within noise), the one that stays behind blurs.
+#[test]
+fn gpu_tracking_shot_keeps_its_object_sharp() {
+    let render = |text: &str| {
+        let desc = scene(text);
+        let scene = Scene::load(&desc).unwrap();
+        let camera = FrameCamera::new(&desc.camera, desc.image.width, desc.image.height).unwrap();
+        render_gpu(&scene, &camera, &desc.image)
+    };
+    let reference = render(STILL);
+    let tracked = shutter_render::rmse(&render(&tracking_shot(true)), &reference);
+    let blurred = shutter_render::rmse(&render(&tracking_shot(false)), &reference);
+    eprintln!("GPU rmse against the still frame: tracked {tracked}, not tracked {blurred}");
+    assert!(tracked < 1e-3, "{tracked}");
+    assert!(blurred > 20.0 * tracked.max(1e-4), "{blurred}");
 }

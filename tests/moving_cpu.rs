@@ -4,7 +4,7 @@
 
 mod moving_common;
 
-use moving_common::{oracle, scene, THREE_MOVERS};
+use moving_common::{oracle, scene, tracking_shot, STILL, THREE_MOVERS};
 use shutter_render::{render_cpu, FrameCamera, Image, RenderJob, Scene};
 
 /// Every primary ray of sample 0 against a brute-force oracle at its exact time: the
@@ -37,67 +37,6 @@ fn primary_hits_match_a_brute_force_oracle_at_each_rays_time() {
 /// teapot under the same camera blurs.
 #[test]
 fn a_tracking_shot_keeps_its_object_sharp() {
-    let shot = |track: bool| {
-        let object_dx = if track { 2.0 } else { 0.0 };
-        format!(
-            r#"
-[image]
-width = 64
-height = 48
-spp = 8
-[camera]
-[[camera.keys]]
-time = 0.0
-eye = [-1.0, 0.0, 8.0]
-look = [-1.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-fov = 40.0
-[[camera.keys]]
-time = 1.0
-eye = [1.0, 0.0, 8.0]
-look = [1.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-fov = 40.0
-[[mesh]]
-path = "MESHES/teapot.obj"
-[[mesh.keys]]
-time = 0.0
-scale = [0.1, 0.1, 0.1]
-translate = [-1.0, 0.0, 0.0]
-[[mesh.keys]]
-time = 1.0
-scale = [0.1, 0.1, 0.1]
-translate = [{}, 0.0, 0.0]
-[sun]
-direction = [0.3, 1.0, 0.8]
-irradiance = [2.0, 2.0, 2.0]
-[sky]
-radiance = [0.3, 0.4, 0.5]
-"#,
-            -1.0 + object_dx
-        )
-    };
-    let still = r#"
-[image]
-width = 64
-height = 48
-spp = 8
-[camera]
-[[camera.keys]]
-time = 0.0
-eye = [0.0, 0.0, 8.0]
-look = [0.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-fov = 40.0
-[[mesh]]
-path = "MESHES/teapot.obj"
-scale = [0.1, 0.1, 0.1]
-[sun]
-direction = [0.3, 1.0, 0.8]
-irradiance = [2.0, 2.0, 2.0]
-[sky]
-radiance = [0.3, 0.4, 0.5]
-"#;
     let render = |text: &str| -> Image {
         let desc = scene(text);
         let scene = Scene::load(&desc).unwrap();
@@ -105,9 +44,9 @@ radiance = [0.3, 0.4, 0.5]
         let job = RenderJob::new(&scene, &camera, &desc.image).unwrap();
         render_cpu(&job, &mut |_, _| {})
     };
-    let reference = render(still);
-    let tracked = render(&shot(true));
-    let blurred = render(&shot(false));
+    let reference = render(STILL);
+    let tracked = render(&tracking_shot(true));
+    let blurred = render(&tracking_shot(false));
     let tracked_error = shutter_render::rmse(&tracked, &reference);
     let blurred_error = shutter_render::rmse(&blurred, &reference);
     eprintln!("rmse against the still frame: tracked {tracked_error}, not tracked {blurred_error}");

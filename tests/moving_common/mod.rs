@@ -186,3 +186,69 @@ pub fn oracle(
         pixels: (s.width * s.height) as usize,
     }
 }
+
+/// A camera trucking from x = −1 to 1 over a teapot that moves with it (`track`) or stays
+/// at x = −1... (not tracked: still at −1).
+pub fn tracking_shot(track: bool) -> String {
+    let object_dx = if track { 2.0 } else { 0.0 };
+    format!(
+        r#"
+[image]
+width = 64
+height = 48
+spp = 8
+[camera]
+[[camera.keys]]
+time = 0.0
+eye = [-1.0, 0.0, 8.0]
+look = [-1.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov = 40.0
+[[camera.keys]]
+time = 1.0
+eye = [1.0, 0.0, 8.0]
+look = [1.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov = 40.0
+[[mesh]]
+path = "MESHES/teapot.obj"
+[[mesh.keys]]
+time = 0.0
+scale = [0.1, 0.1, 0.1]
+translate = [-1.0, 0.0, 0.0]
+[[mesh.keys]]
+time = 1.0
+scale = [0.1, 0.1, 0.1]
+translate = [{}, 0.0, 0.0]
+[sun]
+direction = [0.3, 1.0, 0.8]
+irradiance = [2.0, 2.0, 2.0]
+[sky]
+radiance = [0.3, 0.4, 0.5]
+"#,
+        -1.0 + object_dx
+    )
+}
+
+/// The tracking shot's still frame: the camera and the teapot at mid-shutter.
+pub const STILL: &str = r#"
+[image]
+width = 64
+height = 48
+spp = 8
+[camera]
+[[camera.keys]]
+time = 0.0
+eye = [0.0, 0.0, 8.0]
+look = [0.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov = 40.0
+[[mesh]]
+path = "MESHES/teapot.obj"
+scale = [0.1, 0.1, 0.1]
+[sun]
+direction = [0.3, 1.0, 0.8]
+irradiance = [2.0, 2.0, 2.0]
+[sky]
+radiance = [0.3, 0.4, 0.5]
+"#;

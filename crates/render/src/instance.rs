@@ -231,6 +231,11 @@ impl GpuInstances {
     /// Pack `scene`'s trees and instances.
     pub fn new(scene: &crate::scene::Scene) -> GpuInstances {
         let mut nodes = scene.bvh.nodes.clone();
+        if nodes.is_empty() {
+            // No static triangles: the static tree is one all-zero node, which no ray
+            // enters (as the one-element buffer of an empty scene is).
+            nodes.push(obvhs::cwbvh::node::CwBvhNode::default());
+        }
         let mut triangles = scene.triangles.clone();
         let mut bases = Vec::new();
         for blas in &scene.blases {
