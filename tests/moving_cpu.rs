@@ -56,3 +56,20 @@ fn a_tracking_shot_keeps_its_object_sharp() {
         "{blurred_error}"
     );
 }
+
+/// Objects are looked up in tables only: a moving mesh under `lookup = "exact"` is a
+/// mesh error naming its file and the lookups that work.
+#[test]
+fn a_moving_mesh_under_exact_lookup_is_refused() {
+    let text = THREE_MOVERS.replace(
+        "shutter = [0.0, 1.0]",
+        "shutter = [0.0, 1.0]\nlookup = \"exact\"",
+    );
+    let e = Scene::load(&scene(&text)).unwrap_err();
+    let m = e.to_string();
+    assert!(matches!(e, shutter_render::RenderError::Mesh { .. }), "{m}");
+    assert!(
+        m.contains("teapot.obj") && m.contains("exact") && m.contains("linear"),
+        "{m}"
+    );
+}
