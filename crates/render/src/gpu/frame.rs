@@ -82,6 +82,7 @@ impl GpuRenderer {
                 area: !scene.lights.is_empty(),
                 sun: scene.sun.is_some(),
             },
+            instances: scene.has_moving_meshes(),
         };
         let frame = FrameGroup::upload(device, &frame_params(job, prepared.node_count), &camera);
         let limits = device.limits();

@@ -13,7 +13,8 @@ impl GpuRenderer {
     /// [`crate::Scene::original_index`]).
     ///
     /// # Errors
-    /// `RenderError::Gpu` on a device error.
+    /// `RenderError::Gpu` on a device error. Moving meshes are placed at the shutter's
+    /// opening (a `TraceRay` carries no time), as [`crate::trace_rays_cpu`] does.
     pub fn trace_rays(
         &self,
         device: &wgpu::Device,
