@@ -248,12 +248,17 @@ fn hits_instance(inst: InstanceRecord, ray: TraversalRay, tmax: f32) -> bool {
 
 // The scene's closest (or any) hit at warped shutter fraction `time`: the static tree,
 // then each moving instance whose box the ray meets, its ray in object space (origin and
-// direction by object_from_world, not renormalised, so t carries over). The one call
-// site of `traverse` (see radiance). Primitive: the global slot. A static scene's kernel
-// (SCENE_INSTANCES = 0) runs the loop once, on the static tree.
+// direction by object_from_world, not renormalised, so t carries over). Each kernel has
+// one live call site of `traverse` (see radiance): the override keeps one of the two.
+// Primitive: the global slot.
 fn trace_scene(ray: TraversalRay, tmax: f32, any_hit: bool, time: f32) -> Hit {
+    if SCENE_INSTANCES == 0u {
+        // The static kernel: the override folds the loop below away, so this is its only
+        // live call site (one copy of the traversal, as before instances existed).
+        return traverse(ray, tmax, any_hit, 0u, 0u);
+    }
     var hit = Hit(tmax, MISS);
-    let levels = select(1u, 1u + arrayLength(&instances), SCENE_INSTANCES != 0u);
+    let levels = 1u + arrayLength(&instances);
     for (var level = 0u; level < levels; level += 1u) {
         var level_ray = ray;
         var node_base = 0u;
