@@ -116,26 +116,14 @@ fn any_in(bvh: &CwBvh, tris: &[Triangle], origin: Vec3, direction: Vec3, tmax: f
     result
 }
 
-/// The instances whose boxes the ray meets before `tmax`, with the ray in each one's
-/// object space at shutter fraction `time` ([`crate::instance`]).
-fn instance_rays(
-    scene: &Scene,
-    origin: Vec3,
-    direction: Vec3,
-    time: f32,
-) -> impl Iterator<Item = (&Instance, Vec3, Vec3)> + '_ {
-    scene
-        .instances
-        .iter()
-        .filter(move |i| i.hit_by(origin, direction, f32::INFINITY))
-        .map(move |i| {
-            let (_, object_from_world) = i.at(time);
-            (
-                i,
-                object_from_world.transform_point3(origin),
-                object_from_world.transform_vector3(direction),
-            )
-        })
+/// The ray in `inst`'s object space at shutter fraction `time` ([`crate::instance`]):
+/// origin and direction by object_from_world, not renormalised.
+fn object_ray(inst: &Instance, origin: Vec3, direction: Vec3, time: f32) -> (Vec3, Vec3) {
+    let (_, object_from_world) = inst.at(time);
+    (
+        object_from_world.transform_point3(origin),
+        object_from_world.transform_vector3(direction),
+    )
 }
 
 /// Closest hit at shutter fraction `time`: (t, slot) or (tmax, MISS). The static tree
@@ -148,10 +136,11 @@ pub(crate) fn closest_hit(
     time: f32,
 ) -> (f32, u32) {
     let mut best = closest_in(&scene.bvh, &scene.triangles, origin, direction, tmax);
-    for (inst, o, d) in instance_rays(scene, origin, direction, time) {
+    for inst in &scene.instances {
         if !inst.hit_by(origin, direction, best.0) {
             continue;
         }
+        let (o, d) = object_ray(inst, origin, direction, time);
         let blas = &scene.blases[inst.blas];
         let (t, slot) = closest_in(&blas.bvh, &blas.triangles, o, d, best.0);
         if slot != MISS {
@@ -173,10 +162,11 @@ pub(crate) fn any_hit(
     if hit.1 != MISS {
         return hit;
     }
-    for (inst, o, d) in instance_rays(scene, origin, direction, time) {
+    for inst in &scene.instances {
         if !inst.hit_by(origin, direction, tmax) {
             continue;
         }
+        let (o, d) = object_ray(inst, origin, direction, time);
         let blas = &scene.blases[inst.blas];
         let (t, slot) = any_in(&blas.bvh, &blas.triangles, o, d, tmax);
         if slot != MISS {
