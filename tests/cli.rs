@@ -513,3 +513,35 @@ fn bad_mesh_keys_are_located_bad_input() {
         &["scene.toml:", "mesh[0].keys[0].scale", "positive"],
     );
 }
+
+/// Issue 10: the shipped picture of moving objects under a moving camera renders on the
+/// GPU and on the CPU reference, to the same picture.
+#[test]
+fn moving_objects_render_on_gpu_and_cpu() {
+    let d = scratch("moving");
+    let scene = root().join("docs").join("pictures").join("moving.toml");
+    let gpu = d.join("gpu.png");
+    let cpu = d.join("cpu.png");
+    let small = ["--size", "60x40", "--spp", "4"];
+    let o = run(&[&["render", s(&scene), "-o", s(&gpu)][..], &small[..]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run(&[
+        &["render", s(&scene), "-o", s(&cpu), "--cpu"][..],
+        &small[..],
+    ]
+    .concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (g, c) = (
+        image::open(&gpu).unwrap().to_rgb8(),
+        image::open(&cpu).unwrap().to_rgb8(),
+    );
+    let off = g
+        .pixels()
+        .zip(c.pixels())
+        .filter(|(a, b)| (0..3).any(|k| a[k].abs_diff(b[k]) > 2))
+        .count();
+    assert!(
+        off * 200 <= 60 * 40,
+        "{off} pixels differ by more than 2/255"
+    );
+}
