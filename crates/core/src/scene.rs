@@ -95,13 +95,36 @@ impl CameraDesc {
     /// [`PathError::EmptyFrame`] for a zero-sized frame, [`PathError::EmptyTable`] for a
     /// fixed size of 0 entries; the errors of [`CameraTable::auto`].
     pub fn frame_table(&self, width: u32, height: u32) -> Result<FrameTable, PathError> {
+        self.table_policy(&self.path, self.path.is_static(), width, height, || {
+            let budget = ErrorBudget {
+                width,
+                height,
+                max_error_px: self.max_error_px,
+            };
+            let (open, close) = (self.shutter.open, self.shutter.close);
+            let (table, bound) = CameraTable::auto(&self.path, open, close, self.lookup, budget)?;
+            Ok((table, bound.max_error_px))
+        })
+    }
+
+    /// The policy that the camera's and every moving mesh's tables share: static over the
+    /// shutter → one `nearest` entry with a bound of 0; `exact` → [`FrameTable::Exact`];
+    /// `Fixed(n)` → n uniform entries (no bound); `Auto` → `auto()`'s table and bound.
+    pub(crate) fn table_policy(
+        &self,
+        path: &CameraPath,
+        is_static: bool,
+        width: u32,
+        height: u32,
+        auto: impl FnOnce() -> Result<(CameraTable, f64), PathError>,
+    ) -> Result<FrameTable, PathError> {
         if width == 0 || height == 0 {
             return Err(PathError::EmptyFrame { width, height });
         }
         let (open, close) = (self.shutter.open, self.shutter.close);
-        if self.path.is_static() {
+        if is_static {
             return Ok(FrameTable::Table {
-                table: CameraTable::uniform(&self.path, open, close, 1),
+                table: CameraTable::uniform(path, open, close, 1),
                 lookup: Lookup::Nearest,
                 bound_px: Some(0.0),
             });
@@ -112,22 +135,16 @@ impl CameraDesc {
         match self.table {
             TableSize::Fixed(0) => Err(PathError::EmptyTable),
             TableSize::Fixed(n) => Ok(FrameTable::Table {
-                table: CameraTable::uniform(&self.path, open, close, n),
+                table: CameraTable::uniform(path, open, close, n),
                 lookup: self.lookup,
                 bound_px: None,
             }),
             TableSize::Auto => {
-                let budget = ErrorBudget {
-                    width,
-                    height,
-                    max_error_px: self.max_error_px,
-                };
-                let (table, bound) =
-                    CameraTable::auto(&self.path, open, close, self.lookup, budget)?;
+                let (table, bound_px) = auto()?;
                 Ok(FrameTable::Table {
                     table,
                     lookup: self.lookup,
-                    bound_px: Some(bound.max_error_px),
+                    bound_px: Some(bound_px),
                 })
             }
         }

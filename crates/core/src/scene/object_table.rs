@@ -3,11 +3,11 @@
 
 use glam::DVec3;
 
-use super::{CameraDesc, FrameTable, TableSize};
+use super::{CameraDesc, FrameTable};
 use crate::error::PathError;
 use crate::motion::{Aabb, MotionBounds};
 use crate::table::object::ObjectBudget;
-use crate::table::{CameraTable, Lookup};
+use crate::table::CameraTable;
 use crate::transform_path::TransformPath;
 
 /// Samples of the camera's eye and of the object's path for the distance between them.
@@ -62,61 +62,43 @@ impl CameraDesc {
         width: u32,
         height: u32,
     ) -> Result<FrameTable, PathError> {
-        if width == 0 || height == 0 {
-            return Err(PathError::EmptyFrame { width, height });
-        }
-        let (open, close) = (self.shutter.open, self.shutter.close);
         let path = motion.as_camera_path();
-        if motion.is_static() {
-            return Ok(FrameTable::Table {
-                table: CameraTable::uniform(path, open, close, 1),
-                lookup: Lookup::Nearest,
-                bound_px: Some(0.0),
-            });
-        }
-        if self.lookup == Lookup::Exact {
-            return Ok(FrameTable::Exact);
-        }
-        match self.table {
-            TableSize::Fixed(0) => Err(PathError::EmptyTable),
-            TableSize::Fixed(n) => Ok(FrameTable::Table {
-                table: CameraTable::uniform(path, open, close, n),
-                lookup: self.lookup,
-                bound_px: None,
-            }),
-            TableSize::Auto => {
-                let fine = CameraTable::uniform(path, open, close, DISTANCE_SAMPLES + 1);
-                let matrices: Vec<_> = fine.entries().iter().map(|e| e.world_from_camera).collect();
-                let moving = MotionBounds::from_table(&matrices, object);
-                let moving = moving.grown(0.1 * (moving.max - moving.min).length());
-                let min_fov_deg = self
-                    .path
-                    .keys()
-                    .iter()
-                    .map(|k| k.fov_deg)
-                    .fold(f64::INFINITY, f64::min);
-                let budget = ObjectBudget {
-                    height,
-                    aspect: width as f64 / height as f64,
-                    min_fov_deg,
-                    min_distance: box_distance(&self.eye_bounds(), &moving),
-                    max_error_px: self.max_error_px,
-                };
-                let (table, px) =
-                    CameraTable::auto_object(path, open, close, self.lookup, object, budget);
-                Ok(FrameTable::Table {
-                    table,
-                    lookup: self.lookup,
-                    bound_px: Some(px),
-                })
-            }
-        }
+        self.table_policy(path, motion.is_static(), width, height, || {
+            let (open, close) = (self.shutter.open, self.shutter.close);
+            let fine = CameraTable::uniform(path, open, close, DISTANCE_SAMPLES + 1);
+            let matrices: Vec<_> = fine.entries().iter().map(|e| e.world_from_camera).collect();
+            let moving = MotionBounds::from_table(&matrices, object);
+            let moving = moving.grown(0.1 * (moving.max - moving.min).length());
+            let min_fov_deg = self
+                .path
+                .keys()
+                .iter()
+                .map(|k| k.fov_deg)
+                .fold(f64::INFINITY, f64::min);
+            let budget = ObjectBudget {
+                height,
+                aspect: width as f64 / height as f64,
+                min_fov_deg,
+                min_distance: box_distance(&self.eye_bounds(), &moving),
+                max_error_px: self.max_error_px,
+            };
+            Ok(CameraTable::auto_object(
+                path,
+                open,
+                close,
+                self.lookup,
+                object,
+                budget,
+            ))
+        })
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::TableSize;
+    use crate::table::Lookup;
 
     use crate::path::{CameraPath, Key};
     use crate::scheme::Scheme;
