@@ -18,16 +18,7 @@ fn gpu_primary_hits_match_a_brute_force_oracle_at_each_rays_time() {
     let scene = Scene::load(&desc).unwrap();
     let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
     let image = render_gpu(&scene, &camera, s);
-    let v = oracle(&desc, &scene, &camera, &image, 3 * 992);
-    let fraction = v.same as f64 / v.pixels as f64;
-    let control = v.same_at_open as f64 / v.pixels as f64;
-    eprintln!(
-        "GPU: same primitive {} of {} ({fraction:.5}); {} on movers; {control:.5} with the meshes at the opening",
-        v.same, v.pixels, v.moving_hits
-    );
-    assert!(v.moving_hits > v.pixels / 20, "the movers cover too little");
-    assert!(fraction >= 0.999, "{fraction}");
-    assert!(control < 0.99, "{control}");
+    oracle(&desc, &scene, &camera, &image, 3 * 992).check("GPU");
 }
 
 /// The GPU render of moving meshes (shaded: sun shadows at the ray's time, normals of

@@ -20,16 +20,7 @@ fn primary_hits_match_a_brute_force_oracle_at_each_rays_time() {
     let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
     let job = RenderJob::new(&scene, &camera, s).unwrap();
     let image = render_cpu(&job, &mut |_, _| {});
-    let v = oracle(&desc, &scene, &camera, &image, 3 * 992);
-    let fraction = v.same as f64 / v.pixels as f64;
-    let control = v.same_at_open as f64 / v.pixels as f64;
-    eprintln!(
-        "CPU: same primitive {} of {} ({fraction:.5}); {} on movers; {control:.5} with the meshes at the opening",
-        v.same, v.pixels, v.moving_hits
-    );
-    assert!(v.moving_hits > v.pixels / 20, "the movers cover too little");
-    assert!(fraction >= 0.999, "{fraction}");
-    assert!(control < 0.99, "{control}");
+    oracle(&desc, &scene, &camera, &image, 3 * 992).check("CPU");
 }
 
 /// The camera and a teapot truck by the same 2 units: the teapot renders as in a

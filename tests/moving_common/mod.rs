@@ -122,6 +122,26 @@ pub struct Verdict {
 
 /// Rebuild each pixel's sample-0 ray (as the render kernel and `render_cpu` do), find its
 /// time, and intersect every triangle of every mesh placed at that time in f64.
+impl Verdict {
+    /// The oracle's verdict on a render labelled `device`: at least 99.9% of primary rays
+    /// hit the oracle's primitive, the movers cover over 5% of the pixels, and placing the
+    /// meshes at the shutter's opening instead (the control) agrees on under 99%.
+    pub fn check(&self, device: &str) {
+        let fraction = self.same as f64 / self.pixels as f64;
+        let control = self.same_at_open as f64 / self.pixels as f64;
+        eprintln!(
+            "{device}: same primitive {} of {} ({fraction:.5}); {} on movers; {control:.5} with the meshes at the opening",
+            self.same, self.pixels, self.moving_hits
+        );
+        assert!(
+            self.moving_hits > self.pixels / 20,
+            "the movers cover too little"
+        );
+        assert!(fraction >= 0.999, "{fraction}");
+        assert!(control < 0.99, "{control}");
+    }
+}
+
 pub fn oracle(
     desc: &SceneDesc,
     scene: &Scene,
