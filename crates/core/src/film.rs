@@ -9,6 +9,11 @@
 //! * `end`: [f/fps − L, f/fps] (closes at the frame).
 //!
 //! 180° (half a frame) is the film default, 360° an open shutter (a full frame).
+//!
+//! A [`FilmClock`] adds where frame numbers start: frame f sits at key time
+//! (f − frame_offset) / fps. The default offset 0 is Blender's glTF exporter, which writes
+//! key times as frame / fps with no slide to zero (frame 1 at 1/24 s); a file whose first
+//! frame 1 is keyed at time 0 takes `frame_offset = 1`.
 
 use std::fmt;
 use std::str::FromStr;
@@ -75,6 +80,9 @@ pub enum FilmShutterError {
     /// A frame number that is not finite.
     #[error("frame {0} must be finite")]
     Frame(f64),
+    /// A frame offset that is not finite.
+    #[error("frame offset {0} must be finite")]
+    FrameOffset(f64),
 }
 
 /// A film camera's shutter: frame rate, shutter angle and position (module docs).
@@ -139,9 +147,108 @@ impl FilmShutter {
     }
 }
 
+/// Frame numbers on the key-time axis: a film shutter and the frame that sits at time 0
+/// (module docs). Frame f is at (f − frame_offset) / fps and exposes
+/// [`FilmShutter::interval`]`(f − frame_offset)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FilmClock {
+    /// Frame rate, angle and position of the exposure.
+    pub shutter: FilmShutter,
+    /// The frame number at key time 0 (finite; 0 by default).
+    pub frame_offset: f64,
+}
+
+impl FilmClock {
+    /// The frame rate where a scene gives none: 24 fps, film's.
+    pub const DEFAULT_FPS: f64 = 24.0;
+
+    /// The clock of a scene that names no film shutter: 24 fps, a 180° shutter centred on
+    /// the frame, frame 0 at time 0; frame f exposes [(f − ¼)/24, (f + ¼)/24] s.
+    pub const DEFAULT: FilmClock = FilmClock {
+        shutter: FilmShutter {
+            fps: FilmClock::DEFAULT_FPS,
+            angle_deg: FilmShutter::DEFAULT_ANGLE_DEG,
+            position: ShutterPosition::Centre,
+        },
+        frame_offset: 0.0,
+    };
+
+    /// A checked clock.
+    ///
+    /// # Errors
+    /// [`FilmShutterError::FrameOffset`] for a non-finite offset.
+    pub fn new(shutter: FilmShutter, frame_offset: f64) -> Result<FilmClock, FilmShutterError> {
+        if !frame_offset.is_finite() {
+            return Err(FilmShutterError::FrameOffset(frame_offset));
+        }
+        Ok(FilmClock {
+            shutter,
+            frame_offset,
+        })
+    }
+
+    /// The key time of frame `frame`: (frame − frame_offset) / fps.
+    pub fn time(&self, frame: f64) -> f64 {
+        (frame - self.frame_offset) / self.shutter.fps
+    }
+
+    /// The frame at key time `t`: t · fps + frame_offset (the inverse of
+    /// [`FilmClock::time`] up to rounding).
+    pub fn frame_at(&self, t: f64) -> f64 {
+        t * self.shutter.fps + self.frame_offset
+    }
+
+    /// [open, close] of frame `frame`: [`FilmShutter::interval`] of frame − frame_offset.
+    ///
+    /// # Errors
+    /// [`FilmShutterError::Frame`] for a non-finite frame.
+    pub fn interval(&self, frame: f64) -> Result<(f64, f64), FilmShutterError> {
+        if !frame.is_finite() {
+            return Err(FilmShutterError::Frame(frame));
+        }
+        self.shutter.interval(frame - self.frame_offset)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn default_clock_is_24_fps_180_degrees_centred() {
+        // Frame f exposes [(f − ¼)/24, (f + ¼)/24] (issue 12), for frames 0, 1, 7, 48.
+        for f in [0.0, 1.0, 7.0, 48.0] {
+            let (open, close) = FilmClock::DEFAULT.interval(f).unwrap();
+            assert!(
+                (open - (f - 0.25) / 24.0).abs() < 1e-15,
+                "frame {f}: {open}"
+            );
+            assert!(
+                (close - (f + 0.25) / 24.0).abs() < 1e-15,
+                "frame {f}: {close}"
+            );
+            assert_eq!(FilmClock::DEFAULT.time(f), f / 24.0);
+        }
+    }
+
+    #[test]
+    fn frame_offset_moves_frame_numbers_along_time() {
+        // A file keyed from time 0 for frame 1: frame 1 at t = 0, frame 25 at t = 1 s.
+        let shutter = FilmShutter::new(24.0, 360.0, ShutterPosition::Start).unwrap();
+        let clock = FilmClock::new(shutter, 1.0).unwrap();
+        assert_eq!(clock.time(1.0), 0.0);
+        assert_eq!(clock.time(25.0), 1.0);
+        assert_eq!(clock.interval(1.0).unwrap(), (0.0, 1.0 / 24.0));
+        assert_eq!(clock.frame_at(1.0), 25.0);
+        assert!(matches!(
+            FilmClock::new(shutter, f64::NAN),
+            Err(FilmShutterError::FrameOffset(_))
+        ));
+        assert!(matches!(
+            clock.interval(f64::INFINITY),
+            Err(FilmShutterError::Frame(_))
+        ));
+    }
 
     #[test]
     fn intervals_of_the_three_positions() {

@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use glam::{DMat4, DVec3};
 
 use crate::error::PathError;
+use crate::film::FilmClock;
 use crate::path::CameraPath;
 use crate::rolling::RollingShutter;
 use crate::table::{CameraTable, ErrorBudget, Lookup};
@@ -221,12 +222,17 @@ pub struct SceneDesc {
     pub area_lights: Vec<AreaLight>,
     /// Radiance of rays that miss, linear RGB.
     pub sky: DVec3,
+    /// How frame numbers map to shutter intervals ([`SceneDesc::at_frame`]): the scene's
+    /// film shutter, [`FilmClock::DEFAULT`] where it names none, `None` where it fixes
+    /// one interval (`camera.shutter`) and so has no frames.
+    pub film: Option<FilmClock>,
 }
 
 mod camera;
 mod check;
 mod error;
 mod file;
+mod frame;
 mod mesh;
 mod object_table;
 mod raw;
@@ -234,3 +240,4 @@ mod world;
 pub use file::{
     load_camera, load_scene, parse_camera, parse_scene, SceneError, MAX_IMAGE_SIDE, MAX_SPP,
 };
+pub use frame::{frame_seed, FrameError};

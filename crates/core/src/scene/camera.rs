@@ -7,7 +7,7 @@ use super::check::{matrix_rows, vec3};
 use super::error::Located;
 use super::raw::{RawCamera, RawKey, RawRolling, RawTable, RawWarp};
 use super::{CameraDesc, TableSize};
-use crate::film::{FilmShutter, FilmShutterError, ShutterPosition};
+use crate::film::{FilmClock, FilmShutter, FilmShutterError, ShutterPosition};
 use crate::lookat::LookAt;
 use crate::path::{CameraPath, Key, Pose};
 use crate::rolling::{RollingShutter, RowDirection};
@@ -190,11 +190,12 @@ fn shutter_interval(raw: Option<&Spanned<Vec<f64>>>, keys: &[Key]) -> Result<(f6
     Ok((v[0], v[1]))
 }
 
-/// The film camera's shutter (`camera.fps`, `camera.shutter_angle` (180° when absent),
-/// `camera.shutter_position` (`centre` when absent) and `camera.frame` (the first key's
-/// time in frames, t₀·fps, when absent)), as [`FilmShutter::interval`] derives it; `None`
-/// without `fps`. The film fields without `fps`, or `fps` with `shutter`, are errors.
-fn film_interval(c: &RawCamera, keys: &[Key]) -> Result<Option<(f64, f64)>, Located> {
+/// The film camera's clock ([`FilmClock`]): `camera.fps`, `camera.shutter_angle` (180°
+/// when absent), `camera.shutter_position` (`centre` when absent) and
+/// `camera.frame_offset` (0 when absent). The film fields without `fps`, or `fps` with
+/// `shutter`, are errors. Without `fps`: `None` when `shutter` gives an explicit interval
+/// (the scene has no frames), else [`FilmClock::DEFAULT`] (24 fps, 180°, centred).
+fn film_clock(c: &RawCamera) -> Result<Option<FilmClock>, Located> {
     let Some(fps) = &c.fps else {
         let stray = [
             ("shutter_angle", c.shutter_angle.as_ref().map(|x| x.span())),
@@ -203,6 +204,7 @@ fn film_interval(c: &RawCamera, keys: &[Key]) -> Result<Option<(f64, f64)>, Loca
                 c.shutter_position.as_ref().map(|x| x.span()),
             ),
             ("frame", c.frame.as_ref().map(|x| x.span())),
+            ("frame_offset", c.frame_offset.as_ref().map(|x| x.span())),
         ];
         if let Some((name, Some(span))) = stray.into_iter().find(|(_, s)| s.is_some()) {
             return Err(Located::new(
@@ -210,7 +212,7 @@ fn film_interval(c: &RawCamera, keys: &[Key]) -> Result<Option<(f64, f64)>, Loca
                 format!("`camera.{name}` needs `camera.fps`: the film shutter is derived from the frame rate"),
             ));
         }
-        return Ok(None);
+        return Ok(c.shutter.is_none().then_some(FilmClock::DEFAULT));
     };
     if let Some(s) = &c.shutter {
         return Err(Located::new(
@@ -240,15 +242,29 @@ fn film_interval(c: &RawCamera, keys: &[Key]) -> Result<Option<(f64, f64)>, Loca
         };
         Located::new(span, format!("`camera.{field}`: {e}"))
     })?;
+    let offset = c.frame_offset.as_ref().map_or(0.0, |o| *o.get_ref());
+    let clock = FilmClock::new(film, offset).map_err(|e| {
+        let span = c.frame_offset.as_ref().map_or(fps.span(), |o| o.span());
+        Located::new(span, format!("`camera.frame_offset`: {e}"))
+    })?;
+    Ok(Some(clock))
+}
+
+/// The interval of the film shutter's `camera.frame` (the frame at the first key's time,
+/// t₀·fps + frame_offset, when absent), as [`FilmClock::interval`] derives it.
+fn film_interval(c: &RawCamera, clock: &FilmClock, keys: &[Key]) -> Result<(f64, f64), Located> {
     let frame = c
         .frame
         .as_ref()
-        .map_or(keys[0].time * film.fps, |f| *f.get_ref());
-    let interval = film.interval(frame).map_err(|e| {
-        let span = c.frame.as_ref().map_or(fps.span(), |f| f.span());
+        .map_or(clock.frame_at(keys[0].time), |f| *f.get_ref());
+    clock.interval(frame).map_err(|e| {
+        let span = c
+            .frame
+            .as_ref()
+            .or(c.fps.as_ref())
+            .map_or(0..0, |f| f.span());
         Located::new(span, format!("`camera.frame`: {e}"))
-    })?;
-    Ok(Some(interval))
+    })
 }
 
 /// `camera.rolling_shutter = { readout = r, direction = "top-down" | "bottom-up" }`,
@@ -273,8 +289,9 @@ fn rolling(raw: Option<&Spanned<RawRolling>>) -> Result<RollingShutter, Located>
 }
 
 /// The `[camera]` table, checked in the order of its fields' meaning: scheme, lookup,
-/// warp, budget, table size, keys, shutter, then the path the scheme builds.
-pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
+/// warp, budget, table size, keys, shutter, then the path the scheme builds; with the
+/// film clock of the scene's frames ([`film_clock`]).
+pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<(CameraDesc, Option<FilmClock>), Located> {
     let c = raw.get_ref();
     let scheme = match &c.scheme {
         None => Scheme::TrsSlerp,
@@ -295,20 +312,22 @@ pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
     let table = table_size(c.table.as_ref())?;
     let rolling = rolling(c.rolling_shutter.as_ref())?;
     let keys = keys(&c.keys)?;
-    let (open, close) = match film_interval(c, &keys)? {
-        Some(interval) => interval,
-        None => shutter_interval(c.shutter.as_ref(), &keys)?,
+    let clock = film_clock(c)?;
+    let (open, close) = match (&c.fps, &clock) {
+        (Some(_), Some(clock)) => film_interval(c, clock, &keys)?,
+        _ => shutter_interval(c.shutter.as_ref(), &keys)?,
     };
     let path = CameraPath::new(scheme, keys)
         .map_err(|e| Located::new(raw.span(), format!("camera path ({scheme}): {e}")))?;
-    Ok(CameraDesc {
+    let desc = CameraDesc {
         path,
         shutter: Shutter { open, close, warp },
         table,
         lookup,
         max_error_px,
         rolling,
-    })
+    };
+    Ok((desc, clock))
 }
 
 #[cfg(test)]
@@ -355,6 +374,13 @@ mod tests {
         assert_eq!(film("fps = 4\nshutter_angle = 360"), Ok((-0.125, 0.125)));
         // Without fps the interval is the keys' span, as before.
         assert_eq!(film(""), Ok((0.0, 1.0)));
+        // frame_offset = 1: frame 1 sits at t = 0, so the default frame (the first key's)
+        // and `frame = 25` (t = 1 s) expose around 0 s and 1 s.
+        assert_eq!(film("fps = 24\nframe_offset = 1"), Ok((-l / 2.0, l / 2.0)));
+        assert_eq!(
+            film("fps = 24\nframe_offset = 1\nframe = 25"),
+            Ok((1.0 - l / 2.0, 1.0 + l / 2.0))
+        );
     }
 
     #[test]
@@ -420,5 +446,17 @@ mod tests {
         let (line, _, m) = film("fps = 24\nframe = nan").unwrap_err();
         assert_eq!(line, 3);
         assert!(m.contains("`camera.frame`"), "{m}");
+        let (line, _, m) = film("frame_offset = 1").unwrap_err();
+        assert_eq!(line, 2);
+        assert!(
+            m.contains("`camera.frame_offset` needs `camera.fps`"),
+            "{m}"
+        );
+        let (line, _, m) = film("fps = 24\nframe_offset = inf").unwrap_err();
+        assert_eq!(line, 3);
+        assert!(
+            m.contains("`camera.frame_offset`") && m.contains("finite"),
+            "{m}"
+        );
     }
 }

@@ -51,7 +51,9 @@ pub fn parse_scene(text: &str, file: &Path) -> Result<SceneDesc, SceneError> {
 /// As [`parse_scene`], for the camera table.
 pub fn parse_camera(text: &str, file: &Path) -> Result<CameraDesc, SceneError> {
     let raw: RawCameraOnly = toml::from_str(text).map_err(|e| toml_error(file, text, e))?;
-    camera(&raw.camera).map_err(|e| locate(file, text, e))
+    camera(&raw.camera)
+        .map(|(camera, _)| camera)
+        .map_err(|e| locate(file, text, e))
 }
 
 fn read(file: &Path) -> Result<String, SceneError> {

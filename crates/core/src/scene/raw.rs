@@ -42,6 +42,7 @@ pub(super) struct RawCamera {
     pub(super) shutter_angle: Option<Spanned<f64>>,
     pub(super) shutter_position: Option<Spanned<String>>,
     pub(super) frame: Option<Spanned<f64>>,
+    pub(super) frame_offset: Option<Spanned<f64>>,
     pub(super) rolling_shutter: Option<Spanned<RawRolling>>,
     pub(super) warp: Option<Spanned<RawWarp>>,
     pub(super) table: Option<Spanned<RawTable>>,

@@ -45,7 +45,7 @@ pub(super) fn image(raw: Option<&Spanned<RawImage>>) -> Result<ImageSettings, Lo
 /// are parallel) and sky, in that order.
 pub(super) fn scene(raw: &RawScene, dir: &Path) -> Result<SceneDesc, Located> {
     let image = image(raw.image.as_ref())?;
-    let camera = camera(&raw.camera)?;
+    let (camera, film) = camera(&raw.camera)?;
     let meshes = raw
         .mesh
         .iter()
@@ -101,5 +101,6 @@ pub(super) fn scene(raw: &RawScene, dir: &Path) -> Result<SceneDesc, Located> {
         sun,
         area_lights,
         sky,
+        film,
     })
 }
