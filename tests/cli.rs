@@ -8,30 +8,11 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 mod bin_common;
-use bin_common::{binary, root};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(binary())
-        .args(args)
-        .current_dir(root())
-        .output()
-        .unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use bin_common::{binary, root, run, stderr};
 
 /// A fresh folder for one test's files.
 fn scratch(name: &str) -> PathBuf {
-    let d = root()
-        .join("target")
-        .join("test-output")
-        .join("cli")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    bin_common::scratch("cli", name)
 }
 
 fn assert_bad_input(o: &Output, needles: &[&str]) {

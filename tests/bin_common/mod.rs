@@ -1,6 +1,9 @@
 //! Helpers of the end-to-end tests that run the `shutter` binary.
+// Each test binary uses its own share of these.
+#![allow(dead_code)]
 
 use std::path::PathBuf;
+use std::process::{Command, Output};
 
 /// The repository root.
 pub fn root() -> PathBuf {
@@ -19,4 +22,30 @@ pub fn binary() -> PathBuf {
         bin.display()
     );
     bin
+}
+
+/// Run the binary with `args` in the repository root.
+pub fn run(args: &[&str]) -> Output {
+    Command::new(binary())
+        .args(args)
+        .current_dir(root())
+        .output()
+        .unwrap()
+}
+
+/// The run's stderr as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// A fresh folder for one test's files: target/test-output/<suite>/<name>.
+pub fn scratch(suite: &str, name: &str) -> PathBuf {
+    let d = root()
+        .join("target")
+        .join("test-output")
+        .join(suite)
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
 }

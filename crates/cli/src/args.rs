@@ -9,6 +9,8 @@ use shutter_core::scene::{TableSize, MAX_IMAGE_SIDE};
 use shutter_core::table::TABLE_FIXED_MAX;
 use shutter_core::{Lookup, Scheme};
 
+use crate::frames::{parse_frames, FrameRange};
+
 /// Shutter: camera motion blur done right, fast, and measured.
 #[derive(Parser, Debug)]
 #[command(name = "shutter", version, about)]
@@ -132,6 +134,10 @@ pub struct Overrides {
     /// Image size WxH (overrides [image].width and height).
     #[arg(long, value_name = "WxH", allow_hyphen_values = true, value_parser = parse_size)]
     pub size: Option<(u32, u32)>,
+    /// Sampler seed (overrides [image].seed); by frame number, each frame's seed is
+    /// mixed from it and the frame (see the README).
+    #[arg(long)]
+    pub seed: Option<u32>,
     /// Use the CPU reference tracer instead of the GPU.
     #[arg(long)]
     pub cpu: bool,
@@ -148,6 +154,13 @@ pub struct RenderArgs {
     /// Interpolation scheme (overrides [camera].scheme).
     #[arg(long, value_parser = scheme_parser())]
     pub scheme: Option<Scheme>,
+    /// Render frames by number: N, A-B or A-BxS (every S-th); a run of `#` in the output
+    /// name becomes the zero-padded frame number (shot_####.exr).
+    #[arg(long, value_parser = parse_frames)]
+    pub frames: Option<FrameRange>,
+    /// With --frames: replace frames already written (else they are left alone).
+    #[arg(long, requires = "frames")]
+    pub overwrite: bool,
     /// Shared overrides.
     #[command(flatten)]
     pub overrides: Overrides,

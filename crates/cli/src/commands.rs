@@ -12,6 +12,7 @@ use crate::args::{BenchArgs, Cli, Command, CompareArgs, Overrides, PathArgs, Ren
 use crate::device::Device;
 use crate::error::{bad, is_bad_input, render_error};
 use crate::grid;
+use crate::shot;
 
 /// Run one command.
 pub fn run(cli: Cli) -> Result<()> {
@@ -35,7 +36,11 @@ fn bench(a: BenchArgs) -> Result<()> {
 }
 
 /// Apply command-line overrides to a scene (each already checked by its value parser).
-fn apply_overrides(scene: &mut SceneDesc, scheme: Option<Scheme>, o: &Overrides) -> Result<()> {
+pub(crate) fn apply_overrides(
+    scene: &mut SceneDesc,
+    scheme: Option<Scheme>,
+    o: &Overrides,
+) -> Result<()> {
     if let Some(s) = scheme {
         scene.camera.path = with_scheme(&scene.camera.path, s)?;
     }
@@ -52,6 +57,9 @@ fn apply_overrides(scene: &mut SceneDesc, scheme: Option<Scheme>, o: &Overrides)
         scene.image.width = w;
         scene.image.height = h;
     }
+    if let Some(seed) = o.seed {
+        scene.image.seed = seed;
+    }
     Ok(())
 }
 
@@ -61,7 +69,7 @@ fn with_scheme(path: &CameraPath, scheme: Scheme) -> Result<CameraPath> {
 }
 
 /// Check the output path before any work, so a bad one costs nothing.
-fn check_output(out: &Path, allowed: &[&str]) -> Result<()> {
+pub(crate) fn check_output(out: &Path, allowed: &[&str]) -> Result<()> {
     let ext = out
         .extension()
         .and_then(|e| e.to_str())
@@ -94,6 +102,29 @@ fn check_output(out: &Path, allowed: &[&str]) -> Result<()> {
     Ok(())
 }
 
+/// The closing line of a render: what was written, how fast, where, and the camera table.
+pub(crate) fn wrote_line(
+    output: &Path,
+    desc: &SceneDesc,
+    camera: &FrameCamera,
+    seconds: f64,
+    device: &Device,
+) -> String {
+    let settings = desc.image;
+    let rays = f64::from(settings.width) * f64::from(settings.height) * f64::from(settings.spp);
+    format!(
+        "wrote {} ({}x{}, {} spp, {}) in {seconds:.2} s, {:.2} M camera rays/s on {}; {}",
+        output.display(),
+        settings.width,
+        settings.height,
+        settings.spp,
+        desc.camera.path.scheme(),
+        rays / seconds / 1e6,
+        device.name(),
+        describe_table(camera, desc.camera.lookup),
+    )
+}
+
 fn describe_table(camera: &FrameCamera, lookup: Lookup) -> String {
     match (lookup, camera.error_bound_px()) {
         (Lookup::Exact, _) => "camera exact (evaluated per ray)".to_string(),
@@ -105,11 +136,14 @@ fn describe_table(camera: &FrameCamera, lookup: Lookup) -> String {
     }
 }
 
-fn load(scene: &Path) -> Result<SceneDesc> {
+pub(crate) fn load(scene: &Path) -> Result<SceneDesc> {
     load_scene(scene).map_err(bad)
 }
 
 fn render(a: RenderArgs) -> Result<()> {
+    if let Some(range) = a.frames {
+        return shot::render(&a, range);
+    }
     check_output(&a.output, &["png", "exr"])?;
     let mut desc = load(&a.scene)?;
     apply_overrides(&mut desc, a.scheme, &a.overrides)?;
@@ -123,17 +157,9 @@ fn render(a: RenderArgs) -> Result<()> {
     let image = device.render(&job, "render")?;
     let seconds = start.elapsed().as_secs_f64();
     write_image(&image, &a.output).map_err(render_error)?;
-    let rays = f64::from(settings.width) * f64::from(settings.height) * f64::from(settings.spp);
     eprintln!(
-        "wrote {} ({}x{}, {} spp, {}) in {seconds:.2} s, {:.2} M camera rays/s on {}; {}",
-        a.output.display(),
-        settings.width,
-        settings.height,
-        settings.spp,
-        desc.camera.path.scheme(),
-        rays / seconds / 1e6,
-        device.name(),
-        describe_table(&camera, desc.camera.lookup),
+        "{}",
+        wrote_line(&a.output, &desc, &camera, seconds, &device)
     );
     Ok(())
 }

@@ -68,18 +68,28 @@ impl Device {
             bar.set_length(total);
             bar.set_position(done);
         };
-        let image = match self {
-            Device::Gpu { gpu, renderer } => renderer
-                .render(&gpu.device, &gpu.queue, job, &mut progress)
-                .map_err(render_error)?,
-            Device::Cpu => render_cpu(job, &mut progress),
-        };
+        let image = self.render_with(job, &mut progress)?;
         bar.finish_and_clear();
         Ok(image)
     }
+
+    /// Render `job`, reporting (samples done, samples in all) to `progress`.
+    pub fn render_with(
+        &self,
+        job: &RenderJob,
+        progress: &mut dyn FnMut(u64, u64),
+    ) -> Result<Image> {
+        Ok(match self {
+            Device::Gpu { gpu, renderer } => renderer
+                .render(&gpu.device, &gpu.queue, job, progress)
+                .map_err(render_error)?,
+            Device::Cpu => render_cpu(job, progress),
+        })
+    }
 }
 
-fn progress_bar(label: &str, len: u64) -> ProgressBar {
+/// A progress bar of `len` steps labelled `label` on a terminal; hidden elsewhere.
+pub fn progress_bar(label: &str, len: u64) -> ProgressBar {
     if !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }

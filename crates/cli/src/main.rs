@@ -8,7 +8,9 @@ mod commands;
 mod device;
 mod error;
 mod font;
+mod frames;
 mod grid;
+mod shot;
 
 use std::process::ExitCode;
 
