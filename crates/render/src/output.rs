@@ -126,7 +126,11 @@ fn write_exr(image: &Image, path: &Path) -> Result<(), String> {
             (p[0], p[1], p[2], image.depth[i])
         });
     let img = exr::image::Image::from_channels((w, image.height as usize), channels);
+    // Compressed in order on one thread: exr's parallel writer stores the 64×64 tiles in
+    // the order its workers finish (the file's line order is "unspecified"), so the same
+    // picture could be written as different bytes; in order, it is always the same file.
     img.write()
+        .non_parallel()
         .to_file(path)
         .map_err(|e| format!("OpenEXR write failed: {e}"))
 }
@@ -149,6 +153,29 @@ mod tests {
         let d = std::env::temp_dir().join(format!("shutter-render-output-{}", std::process::id()));
         std::fs::create_dir_all(&d).unwrap();
         d
+    }
+
+    #[test]
+    fn exr_of_many_tiles_is_the_same_bytes_every_time() {
+        let (w, h) = (300u32, 200u32);
+        let n = (w * h) as usize;
+        let image = Image {
+            width: w,
+            height: h,
+            rgb: (0..n).map(|i| [i as f32, (i % 7) as f32, 0.5]).collect(),
+            depth: vec![1.0; n],
+            primitive: vec![0; n],
+        };
+        // A folder of its own: the round trip counts temporary files in dir().
+        let d = dir().join("many-tiles");
+        std::fs::create_dir_all(&d).unwrap();
+        let first = d.join("a.exr");
+        write_image(&image, &first).unwrap();
+        for k in 0..4 {
+            let again = d.join(format!("b{k}.exr"));
+            write_image(&image, &again).unwrap();
+            assert!(std::fs::read(&first).unwrap() == std::fs::read(&again).unwrap());
+        }
     }
 
     #[test]
