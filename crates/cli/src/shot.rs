@@ -62,13 +62,15 @@ fn render_all(
     range: FrameRange,
     device: &Device,
 ) -> Result<()> {
-    let per_frame =
-        u64::from(desc.image.width) * u64::from(desc.image.height) * u64::from(desc.image.spp);
+    let frames = todo.len() as u64;
     let label = format!("frames {}-{}", range.first, range.last);
-    let bar = progress_bar(&label, per_frame * todo.len() as u64);
+    let bar = progress_bar(&label, frames);
     for (i, (f, out)) in todo.iter().enumerate() {
-        let base = per_frame * i as u64;
-        let mut progress = |done: u64, _total: u64| bar.set_position(base + done);
+        // Every frame has the same samples: the bar spans them all, frame i from i·total.
+        let mut progress = |done: u64, total: u64| {
+            bar.set_length(total * frames);
+            bar.set_position(total * i as u64 + done);
+        };
         let line =
             render_frame(desc, *f, out, device, &mut progress).map_err(|e| in_frame(*f, e))?;
         bar.suspend(|| eprintln!("frame {f}: {line}"));
