@@ -99,8 +99,9 @@ fn render_frame(
     let seconds = t1.elapsed().as_secs_f64();
     write_image(&image, out).map_err(render_error)?;
     Ok(format!(
-        "{}; scene and tables in {setup:.3} s",
-        wrote_line(out, &at, &camera, seconds, device)
+        "{}; scene and tables in {setup:.3} s (trees {:.3} s)",
+        wrote_line(out, &at, &camera, seconds, device),
+        scene.build_time().as_secs_f64()
     ))
 }
 
