@@ -116,6 +116,22 @@ fn a_range_writes_every_frame_and_a_frame_alone_is_the_same_frame() {
         bytes(&alone.join("s_3.png")),
         bytes(&d.join("shot_0003.png"))
     );
+    // The same on the CPU reference tracer.
+    let cpu = |frames: &str, name: &str| {
+        let out = alone.join(name);
+        ok(&run(&[
+            "render",
+            s(&sc),
+            "--cpu",
+            "--frames",
+            frames,
+            "-o",
+            s(&out),
+        ]));
+    };
+    cpu("2-3", "c_#.png");
+    cpu("3", "c3.png");
+    assert_eq!(bytes(&alone.join("c3.png")), bytes(&alone.join("c_3.png")));
 }
 
 /// Frame f by number is the plain render of the same scene with `camera.frame = f` and
