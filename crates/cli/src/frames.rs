@@ -32,7 +32,12 @@ impl FrameRange {
     }
 }
 
-/// `--frames`: `N`, `A-B` (A ≤ B) or `A-BxS` (S ≥ 1), frame numbers in 0..=u32::MAX.
+/// The most frames one command renders: 1,000,000 (over 11 hours at 24 fps), so a typo
+/// such as `1-4000000000` is refused instead of listing billions of names.
+pub const MAX_FRAMES: u64 = 1_000_000;
+
+/// `--frames`: `N`, `A-B` (A ≤ B) or `A-BxS` (S ≥ 1), frame numbers in 0..=u32::MAX, at
+/// most [`MAX_FRAMES`] of them.
 pub fn parse_frames(s: &str) -> Result<FrameRange, String> {
     let err = || {
         format!("--frames `{s}`: expected a frame N, a range A-B with A <= B, or A-BxS stepping by S >= 1 (e.g. 7, 1-48, 1-48x2)")
@@ -59,7 +64,14 @@ pub fn parse_frames(s: &str) -> Result<FrameRange, String> {
     if first > last || step == 0 {
         return Err(err());
     }
-    Ok(FrameRange { first, last, step })
+    let range = FrameRange { first, last, step };
+    if range.len() > MAX_FRAMES {
+        return Err(format!(
+            "--frames `{s}` is {} frames: at most {MAX_FRAMES} in one command",
+            range.len()
+        ));
+    }
+    Ok(range)
 }
 
 /// An output name with the frame number's place: the file name split around its one
@@ -164,6 +176,14 @@ mod tests {
         assert_eq!(parse_frames(" 0-1 ").unwrap().len(), 2);
         let top = parse_frames(&format!("{}", u32::MAX)).unwrap();
         assert_eq!(top.iter().collect::<Vec<_>>(), vec![u32::MAX]);
+        assert_eq!(parse_frames("1-1000000").unwrap().len(), MAX_FRAMES);
+        assert_eq!(parse_frames("0-3999999x4").unwrap().len(), MAX_FRAMES);
+        let e = parse_frames("1-1000001").unwrap_err();
+        assert!(
+            e.contains("1000001 frames") && e.contains("at most 1000000"),
+            "{e}"
+        );
+        assert!(parse_frames("0-4294967295").is_err());
     }
 
     #[test]
