@@ -26,7 +26,10 @@ impl CameraTable {
     /// the next smaller candidate not, up to [`TABLE_AUTO_MAX`]. For `Linear` with key
     /// times inside the shutter at simple fractions p/q (q ≤ 64) the candidates are first
     /// the N with an entry on every such key. Every returned table's bound is computed,
-    /// not predicted.
+    /// not predicted. When the eye moves between the keys the shutter touches, the
+    /// candidates are first the N with an entry on every inner key time (for `Nearest`
+    /// too): the bound counts ray turn, not eye motion, so a table that skipped a key of
+    /// a camera that only translates could meet it and never put the eye at that key.
     ///
     /// # Errors
     /// [`PathError::BadShutter`], [`PathError::BadBudget`],
@@ -80,6 +83,16 @@ impl CameraTable {
         let ok = |b: &ErrorBound| b.max_error_px <= budget.max_error_px;
         if lookup == Lookup::Linear && linear_exact(path, open, close) {
             return Ok(bound_of(2));
+        }
+        // The bound measures ray directions, not the eye: a table that skips an inner key
+        // of a moving eye (eye (0,0,0) → (1,0,0) → (0,0,0), no turn) would pass with 2
+        // entries and never put the camera at the middle key. So when the eye moves, the
+        // candidates are first the tables with an entry on every key time in the shutter.
+        if let Some(step) = key_lattice(path, open, close).filter(|_| eye_moves(path, open, close))
+        {
+            if let Ok(found) = search_on_keys(lookup, step, &bound_of, budget.max_error_px) {
+                return Ok(found);
+            }
         }
         // Interpolation search on the scaling law bound ∝ (N − 1)^−p (p = 1 nearest,
         // p = 2 linear), kept inside the bracket (lo fails, hi meets) and falling back to
@@ -195,6 +208,36 @@ fn search(
     }
     let (_, t, b) = best.expect("the search ends with a table that meets the budget");
     Ok((t, b))
+}
+
+/// The smallest table on the key lattice N = 1 + step·m meeting `budget_px`: for
+/// `Linear` every such N ≤ [`LINEAR_SCAN`] in turn (the bound is not monotone there),
+/// then [`search`]; for `Nearest` [`search`] from m = 1.
+fn search_on_keys(
+    lookup: Lookup,
+    step: usize,
+    bound_of: &dyn Fn(usize) -> (CameraTable, ErrorBound),
+    budget_px: f64,
+) -> Result<(CameraTable, ErrorBound), f64> {
+    let p = if lookup == Lookup::Nearest { 1.0 } else { 2.0 };
+    if lookup != Lookup::Linear {
+        return search(1, step, p, bound_of, budget_px);
+    }
+    for n in (1 + step..=LINEAR_SCAN).step_by(step) {
+        let (t, b) = bound_of(n);
+        if b.max_error_px <= budget_px {
+            return Ok((t, b));
+        }
+    }
+    search(LINEAR_SCAN, step, p, bound_of, budget_px)
+}
+
+/// True when the eye is not the same point at every key time that the shutter
+/// [open, close] touches (a camera that only turns has one eye).
+fn eye_moves(path: &CameraPath, open: f64, close: f64) -> bool {
+    let (a, b) = key_range(path, open, close);
+    let eye = |i: usize| path.sample(path.keys()[i].time).world_from_camera.w_axis;
+    (a..=b).any(|i| eye(i) != eye(a))
 }
 
 /// The smallest step such that N − 1 = step·m puts an entry on every key time inside
@@ -358,12 +401,13 @@ mod tests {
                     "{scheme} t={time}"
                 );
             }
-            // Ray directions do not change; eye offsets do, at a depth.
+            // Ray directions do not change, so nearest needs only the keys (the eye moves:
+            // an entry on the middle key); eye offsets count at a depth.
             let (t, _) = CameraTable::auto(&p, 0.0, 1.0, Lookup::Nearest, budget).unwrap();
-            assert_eq!(t.len(), 2);
+            assert_eq!(t.len(), 3);
             let (t, b) =
                 CameraTable::auto_at_depth(&p, 0.0, 1.0, Lookup::Nearest, budget, 10.0).unwrap();
-            assert!(t.len() > 2 && b.max_error_px <= 0.01);
+            assert!(t.len() > 3 && b.max_error_px <= 0.01);
         }
         // Not at constant speed: linear lookup no longer exact, the budget decides.
         let p = CameraPath::new(
@@ -374,6 +418,49 @@ mod tests {
         let (t, _) =
             CameraTable::auto_at_depth(&p, 0.0, 1.0, Lookup::Linear, budget, 10.0).unwrap();
         assert!(t.len() > 2);
+    }
+
+    /// Issue 10's bug: an eye that goes (0,0,0) → (1,0,0) → (0,0,0) at t = 0, ½, 1
+    /// looking down −z never turns, so a 2-entry table met the direction bound and put the
+    /// camera at x = 0 all through the shutter. Now the middle key is an entry: a near
+    /// point on the axis at t = ½, (1, 0, −1), is where the path puts it, at the centre.
+    #[test]
+    fn a_moving_eye_keeps_its_middle_key() {
+        let k = |t: f64, x: f64| {
+            Key::look_at(
+                t,
+                DVec3::new(x, 0.0, 0.0),
+                DVec3::new(x, 0.0, -1.0),
+                DVec3::Y,
+                40.0,
+            )
+        };
+        let budget = ErrorBudget {
+            width: 64,
+            height: 48,
+            max_error_px: 0.05,
+        };
+        for scheme in [Scheme::TrsSlerp, Scheme::LookAtLerp, Scheme::MatrixLerp] {
+            let p = CameraPath::new(scheme, vec![k(0.0, 0.0), k(0.5, 1.0), k(1.0, 0.0)]).unwrap();
+            for lookup in [Lookup::Nearest, Lookup::Linear] {
+                let (t, _) = CameraTable::auto(&p, 0.0, 1.0, lookup, budget).unwrap();
+                assert_eq!((t.len() - 1) % 2, 0, "{scheme} {lookup}: N = {}", t.len());
+                let m = t.lookup(&p, lookup, 0.5).world_from_camera;
+                let q = m.inverse().transform_point3(DVec3::new(1.0, 0.0, -1.0));
+                assert!(
+                    (q - DVec3::new(0.0, 0.0, -1.0)).length() < 1e-12,
+                    "{scheme} {lookup}: {q}"
+                );
+            }
+            // Linear lookup between the keys: the eye at t = ¼ is at x = ½ (each scheme
+            // lerps a pure translation).
+            let (t, _) = CameraTable::auto(&p, 0.0, 1.0, Lookup::Linear, budget).unwrap();
+            let eye = t.linear(0.25).world_from_camera.w_axis.truncate();
+            assert!(
+                (eye - DVec3::new(0.5, 0.0, 0.0)).length() < 1e-12,
+                "{scheme}: {eye}"
+            );
+        }
     }
 
     #[test]
@@ -392,8 +479,15 @@ mod tests {
                     let n = t.len();
                     assert!(b.max_error_px <= px);
                     assert_eq!(b, t.error_bound(&path, lookup, 640, 480));
-                    if n > 2 {
-                        let smaller = CameraTable::uniform(&path, 0.0, 1.0, n - 1)
+                    // The candidates: every N, or with a moving eye those with an entry
+                    // on each key (the orbit's key at 0.4: N − 1 a multiple of 5).
+                    let step = if eye_moves(&path, 0.0, 1.0) {
+                        key_lattice(&path, 0.0, 1.0).unwrap_or(1)
+                    } else {
+                        1
+                    };
+                    if n > 1 + step {
+                        let smaller = CameraTable::uniform(&path, 0.0, 1.0, n - step)
                             .error_bound(&path, lookup, 640, 480);
                         assert!(
                             smaller.max_error_px > px,
