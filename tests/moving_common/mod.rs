@@ -142,6 +142,33 @@ impl Verdict {
     }
 }
 
+/// The input index (over `desc.meshes` in order, `objects` their OBJ triangles) of the
+/// nearest triangle that the world-space ray o + t·d meets with every mesh placed at
+/// `time` from its f64 path; `u32::MAX` (MISS) when none.
+pub fn brute_force_hit(
+    desc: &SceneDesc,
+    objects: &[Vec<[DVec3; 3]>],
+    o: DVec3,
+    d: DVec3,
+    time: f64,
+) -> u32 {
+    let (mut best, mut hit, mut index) = (f64::INFINITY, u32::MAX, 0u32);
+    for (mesh, tris) in desc.meshes.iter().zip(objects) {
+        let m = mesh
+            .motion
+            .as_ref()
+            .map_or(mesh.world_from_object, |p| p.world_from_object(time));
+        for t in tris {
+            let w = t.map(|p| m.transform_point3(p));
+            if let Some(h) = intersect(o, d, &w, best) {
+                (best, hit) = (h, index);
+            }
+            index += 1;
+        }
+    }
+    hit
+}
+
 pub fn oracle(
     desc: &SceneDesc,
     scene: &Scene,
@@ -175,23 +202,7 @@ pub fn oracle(
                 ray.origin.as_dvec3() + scene.origin(),
                 ray.direction.as_dvec3(),
             );
-            let oracle = |time: f64| {
-                let (mut best, mut hit, mut index) = (f64::INFINITY, u32::MAX, 0u32);
-                for (mesh, tris) in desc.meshes.iter().zip(&objects) {
-                    let m = mesh
-                        .motion
-                        .as_ref()
-                        .map_or(mesh.world_from_object, |p| p.world_from_object(time));
-                    for t in tris {
-                        let w = t.map(|p| m.transform_point3(p));
-                        if let Some(h) = intersect(o, d, &w, best) {
-                            (best, hit) = (h, index);
-                        }
-                        index += 1;
-                    }
-                }
-                hit
-            };
+            let oracle = |time: f64| brute_force_hit(desc, &objects, o, d, time);
             let hit = oracle(time);
             let got = image.primitive[pixel as usize];
             same += usize::from(got == hit);

@@ -300,7 +300,10 @@ pub struct PassParams {
 }
 const _: () = assert!(size_of::<PassParams>() == 32);
 
-/// A ray of the ray-list kernel, in render space.
+/// A ray of the ray-list kernel, in render space. It carries no time: moving meshes are
+/// placed at the shutter's opening (fraction 0), on the GPU and in
+/// [`crate::trace_rays_cpu`] alike; a time would grow the struct to 48 bytes and the
+/// kernel's read, so it waits for a caller that needs it.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct TraceRay {

@@ -175,7 +175,8 @@ fn keys(raw: &Spanned<Vec<Spanned<RawKey>>>) -> Result<Vec<Key>, Located> {
 }
 
 /// `camera.shutter`: [open, close] with open ≤ close, finite; the keys' time span
-/// when absent.
+/// when absent, so one key at t is a still frame at [t, t] (moving meshes sit where
+/// their paths are at t).
 fn shutter_interval(raw: Option<&Spanned<Vec<f64>>>, keys: &[Key]) -> Result<(f64, f64), Located> {
     let Some(s) = raw else {
         return Ok((keys[0].time, keys[keys.len() - 1].time));

@@ -188,6 +188,37 @@ mod tests {
         );
     }
 
+    /// A camera of one key and no `shutter` is a still frame at its key's time: the
+    /// shutter is [t, t], not [0, 1], so a moving mesh sits where its path is at t (one
+    /// entry), here x = 4·0.25 = 1 on a mesh translating from x = 0 at 0 to x = 4 at 1.
+    #[test]
+    fn one_camera_key_shutters_at_its_time() {
+        let text = "[camera]\n[[camera.keys]]\ntime = 0.25\neye = [0.0, 0.0, 5.0]\nlook = [0.0, 0.0, 0.0]\nup = [0.0, 1.0, 0.0]\nfov = 40.0\n[[mesh]]\npath = \"m.obj\"\n[[mesh.keys]]\ntime = 0.0\ntranslate = [0.0, 0.0, 0.0]\n[[mesh.keys]]\ntime = 1.0\ntranslate = [4.0, 0.0, 0.0]\n";
+        let desc = crate::scene::parse_scene(text, std::path::Path::new("s.toml")).unwrap();
+        let cam = &desc.camera;
+        assert_eq!((cam.shutter.open, cam.shutter.close), (0.25, 0.25));
+        assert_eq!(cam.render_origin(), DVec3::new(0.0, 0.0, 5.0));
+        let motion = desc.meshes[0].motion.as_ref().unwrap();
+        let unit = Aabb {
+            min: DVec3::splat(-1.0),
+            max: DVec3::ONE,
+        };
+        for table in [TableSize::Auto, TableSize::Fixed(8)] {
+            let cam = CameraDesc {
+                table,
+                ..cam.clone()
+            };
+            let Ok(FrameTable::Table { table, .. }) = cam.object_table(motion, &unit, 64, 48)
+            else {
+                panic!("a table")
+            };
+            for e in table.entries() {
+                let x = e.world_from_camera.w_axis.truncate();
+                assert!((x - DVec3::new(1.0, 0.0, 0.0)).length() < 1e-12, "{x}");
+            }
+        }
+    }
+
     #[test]
     fn box_distance_is_the_gap() {
         let a = Aabb {
