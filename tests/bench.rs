@@ -121,6 +121,8 @@ fn check_files(out: &Path) {
         "scale_triangles.csv",
         "scale_frames.csv",
         "timings.csv",
+        "objects_error.csv",
+        "objects_cost.csv",
         "error_vs_n.svg",
         "error_vs_n_by_scheme.svg",
         "error_vs_cost.svg",
@@ -136,6 +138,48 @@ fn check_files(out: &Path) {
                 "{f} is not an SVG"
             );
         }
+    }
+}
+
+/// Moving objects: every table's bound is at least its measured error, `auto` meets
+/// the 0.05 px budget (or stops at its 4096-entry cap), and the error falls with N for
+/// each path, scheme and lookup; the cost rows (when measured) are positive rates.
+fn check_objects(out: &Path, cost: bool) {
+    let e = Csv::read(&out.join("objects_error.csv"));
+    assert!(!e.rows.is_empty());
+    let mut by_key: HashMap<(String, String, String), Vec<(usize, f64)>> = HashMap::new();
+    for r in e.records() {
+        let (bound, measured, n) = (num(r["bound_px"]), num(r["measured_px"]), num(r["n"]));
+        assert!(measured <= bound, "{r:?}");
+        if r["auto"] == "true" {
+            assert!(bound <= 0.05 || n == 4096.0, "{r:?}");
+        } else if measured.is_finite() {
+            let key = (r["path"].into(), r["scheme"].into(), r["lookup"].into());
+            by_key.entry(key).or_default().push((n as usize, measured));
+        }
+    }
+    for (key, mut v) in by_key {
+        v.sort_by_key(|p| p.0);
+        let (first, last) = (v[0].1, v[v.len() - 1].1);
+        assert!(last <= first + 1e-9, "{key:?}: {v:?}");
+    }
+    let md =
+        std::fs::read_to_string(out.join(if cost { "report.md" } else { "objects.md" })).unwrap();
+    assert!(md.contains("## Moving objects (issue 10)"), "{md}");
+    if !cost {
+        assert!(md.contains("Not measured (--skip-gpu)."), "{md}");
+        assert!(!out.join("objects_cost.csv").exists());
+        return;
+    }
+    let c = Csv::read(&out.join("objects_cost.csv"));
+    assert_eq!(c.rows.len(), 3 * 2 + 4, "{:?}", c.rows);
+    for r in c.records() {
+        for k in ["gpu_mrays_per_s", "cpu_mrays_per_s"] {
+            let v = num(r[k]);
+            assert!(v.is_finite() && v > 0.0, "{r:?}");
+        }
+        let moving = r["case"] != "static";
+        assert_eq!(num(r["instances"]) > 0.0, moving, "{r:?}");
     }
 }
 
@@ -361,6 +405,7 @@ fn bench_quick_writes_consistent_outputs() {
     check_exact_and_image_error(&out);
     check_scale(&out);
     check_throughput(&out);
+    check_objects(&out, true);
     assert!(
         report.contains("## The Pareto front") && report.contains("Quick"),
         "{report}"
@@ -391,4 +436,15 @@ fn bench_skip_gpu_measures_the_cpu_half_only() {
     );
     // The front is printed on stdout too.
     assert!(stdout.contains("## The Pareto front"));
+}
+
+/// `--objects-only` runs the moving-objects section alone: its CSV and `objects.md`,
+/// no other output.
+#[test]
+fn bench_objects_only_writes_its_section_alone() {
+    let (out, _) = run_quick("objects-only", &["--objects-only", "--skip-gpu"]);
+    check_objects(&out, false);
+    for other in ["report.md", "throughput.md", "accuracy.csv", "timings.csv"] {
+        assert!(!out.join(other).exists(), "{other} written");
+    }
 }

@@ -341,6 +341,13 @@ mod tests {
                 cost("exact-f32", None, 80.0),
             ],
             gpu: GpuResults::default(),
+            objects: crate::objects::ObjectResults {
+                errors: Ok(Vec::new()),
+                cost: None,
+                frame: Config::quick().objects.frame,
+                times: 0,
+                shown: Vec::new(),
+            },
             sections: Vec::new(),
             started: String::new(),
             command: String::new(),

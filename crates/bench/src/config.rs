@@ -6,7 +6,7 @@ use shutter_render::ImageSettings;
 use crate::accuracy::SweepConfig;
 use crate::metric::ImageGrid;
 use crate::paths::{self, BenchPath, PathId};
-use crate::{gpu, throughput, timing};
+use crate::{gpu, objects, throughput, timing};
 
 /// Everything one run measures, sized for a full or a quick run.
 #[derive(Clone, Debug)]
@@ -35,6 +35,8 @@ pub struct Config {
     pub orbit: BenchPath,
     /// The renderer's throughput.
     pub throughput: throughput::ThroughputConfig,
+    /// Moving objects: object-table error, instancing and motion-bound cost.
+    pub objects: objects::ObjectsConfig,
 }
 
 fn powers_of_two(max: usize) -> Vec<usize> {
@@ -134,6 +136,7 @@ impl Config {
             lookup_path: PathId::NearIdentity.path(),
             orbit: PathId::OrbitNinety.path(),
             throughput: throughput::ThroughputConfig::full(),
+            objects: objects::ObjectsConfig::full(),
         }
     }
 
@@ -198,6 +201,7 @@ impl Config {
             lookup_path: PathId::NearIdentity.path(),
             orbit: PathId::OrbitNinety.path(),
             throughput: throughput::ThroughputConfig::quick(),
+            objects: objects::ObjectsConfig::quick(),
         }
     }
 }

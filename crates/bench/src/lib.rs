@@ -17,7 +17,11 @@
 //!    camera, the image RMSE of tables against a many-sample `exact` render, a check of
 //!    the shader's `exact` against a fine table, and render time against triangles,
 //!    pixels and samples, with BVH build time against triangles;
-//! 5. throughput (unless `--skip-gpu`): BVH presets, primary rays and lit samples per
+//! 5. moving objects ([`objects`]): the object tables' error against N (CPU), and
+//!    unless `--skip-gpu` the cost of 1, 10 and 100 moving instances against the same
+//!    triangles static and of motion bounds on traversal (GPU and CPU reference);
+//!    `--objects-only` runs this section alone into `objects.md`;
+//! 6. throughput (unless `--skip-gpu`): BVH presets, primary rays and lit samples per
 //!    second beside the CPU reference, and the lookup's cost, into `throughput.md`.
 
 mod accuracy;
@@ -28,6 +32,7 @@ mod fit;
 mod gpu;
 mod mesh;
 mod metric;
+mod objects;
 mod paths;
 mod plot;
 mod report;
@@ -61,6 +66,8 @@ pub struct Options {
     pub skip_gpu: bool,
     /// The assets folder (scenes and meshes).
     pub assets: PathBuf,
+    /// Run the moving-objects section only: its CSVs and `objects.md`, nothing else.
+    pub objects_only: bool,
 }
 
 /// The output folder when none is given: `docs/bench` (the figures the README quotes),
@@ -198,6 +205,30 @@ fn throughput_section(
     })
 }
 
+/// `--objects-only`: the moving-objects section alone, into `objects.md` and its CSVs.
+fn objects_only(
+    device: Option<&gpu::GpuBench>,
+    args: &Options,
+    config: &Config,
+    started: &str,
+) -> Result<()> {
+    let mut sections = Vec::new();
+    let o = section(&mut sections, "moving objects", || {
+        objects::run(device, &args.assets, &config.objects)
+    });
+    let dev = device.map_or_else(|| "no GPU".to_string(), |d| d.device_name.clone());
+    let failures =
+        report::write_objects_only(&o, &args.out, &command_line(), started, &dev, &sections[0])?;
+    eprintln!("bench: wrote {}", args.out.join("objects.md").display());
+    if !failures.is_empty() {
+        anyhow::bail!(
+            "moving objects failed (see objects.md): {}",
+            failures.join("; ")
+        );
+    }
+    Ok(())
+}
+
 /// Run the benchmark.
 ///
 /// # Errors
@@ -223,6 +254,9 @@ pub fn run(args: Options) -> Result<()> {
     } else {
         Some(gpu::GpuBench::open()?)
     };
+    if args.objects_only {
+        return objects_only(device.as_ref(), &args, &config, &started);
+    }
 
     let sweep = section(&mut sections, "accuracy sweep", || {
         accuracy::run(&config.sweep, &config.paths, threads)
@@ -250,6 +284,9 @@ pub fn run(args: Options) -> Result<()> {
         },
         Some(dev) => gpu_sections(dev, &args.assets, &config, &mut sections),
     };
+    let objects = section(&mut sections, "moving objects", || {
+        objects::run(device.as_ref(), &args.assets, &config.objects)
+    });
     // The renderer's throughput, last.
     let (throughput_md, throughput_failure) =
         throughput_section(device.as_ref(), &args.assets, &config, &mut sections);
@@ -264,6 +301,7 @@ pub fn run(args: Options) -> Result<()> {
         schemes,
         cost,
         gpu,
+        objects,
         sections,
         started,
         command: command_line(),

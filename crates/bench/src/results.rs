@@ -1,7 +1,7 @@
 //! What one run measured: [`Results`], the input of the report.
 
 use crate::config::Config;
-use crate::{accuracy, gpu, schemes, timing};
+use crate::{accuracy, gpu, objects, schemes, timing};
 
 /// What the GPU sections measured (each `Err` holds why it failed).
 #[derive(Default)]
@@ -45,6 +45,8 @@ pub struct Results {
     pub cost: Vec<timing::CostRow>,
     /// GPU sections.
     pub gpu: GpuResults,
+    /// Moving objects.
+    pub objects: objects::ObjectResults,
     /// Wall time of each section, seconds.
     pub sections: Vec<Section>,
     /// Start time (UTC, ISO 8601).

@@ -126,13 +126,14 @@ fn look_camera(
     )
 }
 
-fn rate(samples: u64, d: Duration) -> f64 {
+/// Millions of samples (or rays) per second.
+pub(crate) fn rate(samples: u64, d: Duration) -> f64 {
     samples as f64 / d.as_secs_f64() / 1e6
 }
 
 /// Best GPU and CPU times over `rounds` rounds that alternate the two, so both see the
 /// same share of a busy machine.
-fn interleaved(
+pub(crate) fn interleaved(
     rounds: usize,
     mut gpu: impl FnMut() -> Result<Duration>,
     mut cpu: impl FnMut() -> Result<Duration>,
@@ -145,6 +146,38 @@ fn interleaved(
     Ok(best)
 }
 
+/// The best wall time of `runs` timed GPU frames after a warm-up frame (the scene
+/// uploaded first).
+pub(crate) fn best_gpu_frame(
+    g: &GpuBench,
+    scene: &Scene,
+    cam: &FrameCamera,
+    settings: &ImageSettings,
+    mode: RenderMode,
+    runs: usize,
+) -> Result<Duration> {
+    let prepared = g.prepare(scene).map_err(anyhow::Error::msg)?;
+    let frames = g.time_frames(scene, &prepared, cam, settings, mode, runs)?;
+    let best = frames
+        .iter()
+        .map(|f| f.wall_ms)
+        .fold(f64::INFINITY, f64::min);
+    Ok(Duration::from_secs_f64(best * 1e-3))
+}
+
+/// The wall time of one frame of the CPU reference.
+pub(crate) fn cpu_frame(
+    scene: &Scene,
+    cam: &FrameCamera,
+    settings: &ImageSettings,
+    mode: RenderMode,
+) -> Result<Duration> {
+    let t = Instant::now();
+    let job = RenderJob::new(scene, cam, settings)?.with_mode(mode);
+    shutter_render::render_cpu(&job, &mut |_, _| {});
+    Ok(t.elapsed())
+}
+
 impl Setup<'_> {
     /// The best of `runs` timed GPU frames after a warm-up frame.
     fn gpu_time(
@@ -155,22 +188,11 @@ impl Setup<'_> {
         mode: RenderMode,
         runs: usize,
     ) -> Result<Duration> {
-        let prepared = self.g.prepare(scene).map_err(anyhow::Error::msg)?;
-        let s = self.cfg.settings(spp);
-        let frames = self.g.time_frames(scene, &prepared, cam, &s, mode, runs)?;
-        let best = frames
-            .iter()
-            .map(|f| f.wall_ms)
-            .fold(f64::INFINITY, f64::min);
-        Ok(Duration::from_secs_f64(best * 1e-3))
+        best_gpu_frame(self.g, scene, cam, &self.cfg.settings(spp), mode, runs)
     }
 
     fn cpu_time(&self, scene: &Scene, spp: u32, mode: RenderMode) -> Result<Duration> {
-        let t = Instant::now();
-        let settings = self.cfg.settings(spp);
-        let job = RenderJob::new(scene, &self.still, &settings)?.with_mode(mode);
-        shutter_render::render_cpu(&job, &mut |_, _| {});
-        Ok(t.elapsed())
+        cpu_frame(scene, &self.still, &self.cfg.settings(spp), mode)
     }
 
     fn dragon_scene(&self, params: BvhBuildParams) -> Result<Scene> {

@@ -200,6 +200,10 @@ pub struct BenchArgs {
     /// The assets folder (scenes and meshes).
     #[arg(long, default_value = "assets")]
     pub assets: PathBuf,
+    /// Run only the moving-objects section (object-table error, instancing and
+    /// motion-bound cost): its CSVs and `objects.md`, leaving the other outputs alone.
+    #[arg(long)]
+    pub objects_only: bool,
 }
 
 /// A finite key time.

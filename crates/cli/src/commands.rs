@@ -31,6 +31,7 @@ fn bench(a: BenchArgs) -> Result<()> {
         quick: a.quick,
         skip_gpu: a.skip_gpu,
         assets: a.assets,
+        objects_only: a.objects_only,
     })
 }
 

@@ -31,7 +31,7 @@ pub fn utc_now() -> String {
 }
 
 /// CPU model, cores and memory, from /proc (Linux); "unknown" elsewhere.
-fn machine() -> String {
+pub(super) fn machine() -> String {
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
         .and_then(|s| {

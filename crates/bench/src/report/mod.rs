@@ -9,6 +9,7 @@ mod cpu_cost;
 mod front;
 mod gpu;
 mod header;
+mod objects;
 mod plots;
 mod scale;
 mod schemes;
@@ -78,6 +79,10 @@ pub fn write(r: &Results, dir: &Path) -> Result<Written> {
     cpu_cost::write(&mut md, &c)?;
     gpu::write(&mut md, &mut failures, &c)?;
     let curves = scale::write(&mut md, &mut failures, &c)?;
+    objects::write_csv(&r.objects, dir)?;
+    md.push_str(&objects::markdown(&r.objects, &c.dev));
+    md.push('\n');
+    failures.extend(objects::failures(&r.objects));
     plots::write(&c, &curves)?;
     md.push_str(&method(r));
     md.push('\n');
@@ -85,6 +90,37 @@ pub fn write(r: &Results, dir: &Path) -> Result<Written> {
     files(&mut md, &c)?;
     std::fs::write(dir.join("report.md"), md)?;
     Ok(Written { failures, front })
+}
+
+/// `shutter bench --objects-only`: the moving-objects CSVs and `objects.md` (the
+/// command, start time, how long it took and how busy the machine was, the machine,
+/// then the section) in `dir`; returns the failures.
+///
+/// # Errors
+/// When a file cannot be written.
+pub fn write_objects_only(
+    o: &crate::objects::ObjectResults,
+    dir: &Path,
+    command: &str,
+    started: &str,
+    dev: &str,
+    took: &crate::Section,
+) -> Result<Vec<String>> {
+    objects::write_csv(o, dir)?;
+    let others = took.others_cpu.map_or(String::new(), |s| {
+        format!(
+            " (other processes used {:.0}% of the machine's CPU meanwhile)",
+            100.0 * s
+        )
+    });
+    let text = format!(
+        "# Moving objects\n\nCommand: `{command}`, {started}, {:.0} s{others}. Machine: {}; GPU: {dev}.\n\n{}",
+        took.seconds,
+        header::machine(),
+        objects::markdown(o, dev)
+    );
+    std::fs::write(dir.join("objects.md"), text)?;
+    Ok(objects::failures(o))
 }
 
 /// `timings.csv`, then the list of every CSV and SVG in the folder.

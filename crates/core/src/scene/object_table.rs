@@ -65,23 +65,7 @@ impl CameraDesc {
         let path = motion.as_camera_path();
         self.table_policy(path, motion.is_static(), width, height, || {
             let (open, close) = (self.shutter.open, self.shutter.close);
-            let fine = CameraTable::uniform(path, open, close, DISTANCE_SAMPLES + 1);
-            let matrices: Vec<_> = fine.entries().iter().map(|e| e.world_from_camera).collect();
-            let moving = MotionBounds::from_table(&matrices, object);
-            let moving = moving.grown(0.1 * (moving.max - moving.min).length());
-            let min_fov_deg = self
-                .path
-                .keys()
-                .iter()
-                .map(|k| k.fov_deg)
-                .fold(f64::INFINITY, f64::min);
-            let budget = ObjectBudget {
-                height,
-                aspect: width as f64 / height as f64,
-                min_fov_deg,
-                min_distance: box_distance(&self.eye_bounds(), &moving),
-                max_error_px: self.max_error_px,
-            };
+            let budget = self.object_budget(motion, object, width, height);
             Ok(CameraTable::auto_object(
                 path,
                 open,
@@ -91,6 +75,37 @@ impl CameraDesc {
                 budget,
             ))
         })
+    }
+
+    /// The pixel budget that [`CameraDesc::object_table`]'s `auto` meets for a moving
+    /// mesh with object-space box `object` in a `width` × `height` frame (its distance
+    /// and fov as described there), for measuring other tables against the same budget.
+    pub fn object_budget(
+        &self,
+        motion: &TransformPath,
+        object: &Aabb,
+        width: u32,
+        height: u32,
+    ) -> ObjectBudget {
+        let path = motion.as_camera_path();
+        let (open, close) = (self.shutter.open, self.shutter.close);
+        let fine = CameraTable::uniform(path, open, close, DISTANCE_SAMPLES + 1);
+        let matrices: Vec<_> = fine.entries().iter().map(|e| e.world_from_camera).collect();
+        let moving = MotionBounds::from_table(&matrices, object);
+        let moving = moving.grown(0.1 * (moving.max - moving.min).length());
+        let min_fov_deg = self
+            .path
+            .keys()
+            .iter()
+            .map(|k| k.fov_deg)
+            .fold(f64::INFINITY, f64::min);
+        ObjectBudget {
+            height,
+            aspect: width as f64 / height.max(1) as f64,
+            min_fov_deg,
+            min_distance: box_distance(&self.eye_bounds(), &moving),
+            max_error_px: self.max_error_px,
+        }
     }
 }
 
