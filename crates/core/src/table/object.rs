@@ -6,7 +6,8 @@
 //! corner: e(t) = max over the 8 corners, exact. Over t the bound is sampled:
 //! [`OBJECT_BOUND_SAMPLES`] points in each table cell plus every key time (where the
 //! path kinks), and the largest sample is raised by the largest change between
-//! neighbouring samples (a first-order margin for what lies between them).
+//! neighbouring samples (a first-order margin for what lies between them) and by a
+//! round-off floor of [`BOUND_ROUNDOFF_ULPS`]·u times the placed corners' magnitude.
 //!
 //! **Pixels.** A point moved by δ seen from at least distance d turns by at most
 //! asin(δ/d). On the image plane z = −1 a direction θ off the axis sits at tan θ, which
@@ -16,11 +17,12 @@
 //! distance from the box of the camera's eyes over the shutter to the object's motion
 //! bounds ([`crate::scene::CameraDesc::object_table`]).
 
-use glam::DVec3;
+use glam::{DMat4, DVec3};
 
 use super::{CameraTable, Lookup};
 use crate::motion::Aabb;
 use crate::path::CameraPath;
+use crate::tolerance::{BOUND_ROUNDOFF_ULPS, UNIT_ROUNDOFF};
 
 /// Samples per table cell of the object bound.
 pub const OBJECT_BOUND_SAMPLES: usize = 16;
@@ -105,7 +107,25 @@ impl CameraTable {
             .windows(2)
             .map(|w| (w[1] - w[0]).abs())
             .fold(0.0, f64::max);
-        peak + step
+        peak + step + self.roundoff_floor(&corners)
+    }
+
+    /// The round-off floor of the object bound: [`BOUND_ROUNDOFF_ULPS`]·u times the
+    /// largest |M|·|(c, 1)| over the entries M and corners c (the magnitude that rounding
+    /// a placed corner scales with), so that a lookup that reproduces the path exactly
+    /// (its error only the two f64 evaluations' round-off) stays within the bound.
+    fn roundoff_floor(&self, corners: &[DVec3; 8]) -> f64 {
+        let magnitude = |m: &DMat4, c: &DVec3| {
+            let a = m.abs();
+            let h = c.abs().extend(1.0);
+            crate::linalg::length3((a * h).truncate())
+        };
+        let largest = self
+            .entries()
+            .iter()
+            .flat_map(|e| corners.iter().map(|c| magnitude(&e.world_from_camera, c)))
+            .fold(0.0, f64::max);
+        BOUND_ROUNDOFF_ULPS * UNIT_ROUNDOFF * largest
     }
 
     /// The smallest uniform table (N doubled from 2, then bisected) whose object bound
@@ -223,6 +243,39 @@ mod tests {
                     error_at(&near, p, lookup, &corners, t) <= bound,
                     "{lookup} t={t}"
                 );
+            }
+        }
+    }
+
+    /// Where linear lookup reproduces the path (a translation), the error is the two f64
+    /// evaluations' round-off only; the bound's floor covers it at dense times.
+    #[test]
+    fn the_bound_covers_round_off_where_the_lookup_is_exact() {
+        let key = |time: f64, x: f64| TransformKey {
+            time,
+            world_from_object: DMat4::from_scale_rotation_translation(
+                DVec3::splat(0.1),
+                DQuat::IDENTITY,
+                DVec3::new(x, -0.5, -6.0),
+            ),
+        };
+        let object = Aabb {
+            min: DVec3::new(-4.96, -0.003, -3.73),
+            max: DVec3::new(4.95, 9.65, 3.81),
+        };
+        let corners = object.corners();
+        for scheme in [Scheme::MatrixLerp, Scheme::TrsSlerp, Scheme::Screw] {
+            let path = TransformPath::new(scheme, &[key(0.0, -0.5), key(1.0, 0.5)]).unwrap();
+            let p = path.as_camera_path();
+            for n in [2, 4, 8, 16, 64] {
+                let table = CameraTable::uniform(p, 0.0, 1.0, n);
+                let bound = table.object_error_bound(p, Lookup::Linear, &object);
+                assert!(bound > 0.0 && bound < 1e-12, "{scheme} {n}: {bound}");
+                for j in 0..=4098 {
+                    let t = j as f64 / 4098.0;
+                    let e = error_at(&table, p, Lookup::Linear, &corners, t);
+                    assert!(e <= bound, "{scheme} N = {n} t = {t}: {e} > {bound}");
+                }
             }
         }
     }
