@@ -5,8 +5,8 @@
 mod gpu_common;
 mod moving_common;
 
-use gpu_common::{assert_images_close, render_cpu, render_gpu, same_primitive_fraction};
-use moving_common::{oracle, scene, tracking_shot, STILL, THREE_MOVERS};
+use gpu_common::{assert_images_close, gpu, render_cpu, render_gpu, same_primitive_fraction};
+use moving_common::{check_ray_list, oracle, ray_list, scene, tracking_shot, STILL, THREE_MOVERS};
 use shutter_render::{FrameCamera, Scene};
 
 /// The GPU's sample-0 hits equal the oracle's for ≥ 99.9% of the pixels on a scene with
@@ -19,6 +19,20 @@ fn gpu_primary_hits_match_a_brute_force_oracle_at_each_rays_time() {
     let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
     let image = render_gpu(&scene, &camera, s);
     oracle(&desc, &scene, &camera, &image, 3 * 992).check("GPU");
+}
+
+/// The GPU's ray list, like `trace_rays_cpu`, places moving meshes at the shutter's
+/// opening (a `TraceRay` carries no time), against the brute-force oracle.
+#[test]
+fn gpu_ray_list_places_moving_meshes_at_the_opening() {
+    let desc = scene(THREE_MOVERS);
+    let scene = Scene::load(&desc).unwrap();
+    let (g, r) = gpu();
+    let prepared = r.prepare(&g.device, &scene);
+    let hits = r
+        .trace_rays(&g.device, &g.queue, &prepared, &ray_list(&scene))
+        .unwrap();
+    check_ray_list(&desc, &scene, &hits, "GPU");
 }
 
 /// The GPU render of moving meshes (shaded: sun shadows at the ray's time, normals of

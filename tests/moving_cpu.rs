@@ -4,10 +4,8 @@
 
 mod moving_common;
 
-use glam::DVec3;
-use moving_common::{brute_force_hit, oracle, scene, tracking_shot, STILL, THREE_MOVERS};
-use shutter_render::layout::TraceRay;
-use shutter_render::{load_obj_triangles, trace_rays_cpu};
+use moving_common::{check_ray_list, oracle, ray_list, scene, tracking_shot, STILL, THREE_MOVERS};
+use shutter_render::trace_rays_cpu;
 use shutter_render::{render_cpu, FrameCamera, Image, RenderJob, Scene};
 
 /// Every primary ray of sample 0 against a brute-force oracle at its exact time: the
@@ -27,54 +25,17 @@ fn primary_hits_match_a_brute_force_oracle_at_each_rays_time() {
 }
 
 /// The ray list carries no time: `trace_rays_cpu` places every moving mesh at the
-/// shutter's opening. Rays from the eye through a 96×64 lattice over the movers hit the
-/// brute-force oracle's triangle with the meshes at the opening (≥ 99.9%), and far
-/// fewer with them at the close (the control: the movers moved).
+/// shutter's opening (checked against the brute-force oracle, `check_ray_list`).
 #[test]
 fn the_ray_list_places_moving_meshes_at_the_opening() {
     let desc = scene(THREE_MOVERS);
     let scene = Scene::load(&desc).unwrap();
-    let objects: Vec<_> = desc
-        .meshes
-        .iter()
-        .map(|m| load_obj_triangles(&m.path).unwrap())
-        .collect();
-    let eye = DVec3::new(0.0, 0.5, 9.0);
-    let targets: Vec<DVec3> = (0..64)
-        .flat_map(|j| {
-            (0..96).map(move |i| {
-                DVec3::new(
-                    -4.0 + 7.0 * i as f64 / 95.0,
-                    -2.0 + 4.0 * j as f64 / 63.0,
-                    0.0,
-                )
-            })
-        })
-        .collect();
-    let rays: Vec<TraceRay> = targets
-        .iter()
-        .map(|&p| TraceRay {
-            origin: scene.to_render_space(eye).to_array(),
-            tmax: 1e30,
-            direction: (p - eye).normalize().as_vec3().to_array(),
-            any_hit: 0,
-        })
-        .collect();
-    let hits = trace_rays_cpu(&scene, &rays);
-    let (mut at_open, mut at_close, mut on_movers) = (0usize, 0usize, 0usize);
-    for (hit, &p) in hits.iter().zip(&targets) {
-        let got = scene.original_index(hit.primitive);
-        let d = (p - eye).normalize();
-        let open = brute_force_hit(&desc, &objects, eye, d, 0.0);
-        at_open += usize::from(got == open);
-        at_close += usize::from(got == brute_force_hit(&desc, &objects, eye, d, 1.0));
-        on_movers += usize::from(open < 3 * 992);
-    }
-    let n = targets.len() as f64;
-    eprintln!("at the opening {at_open}, at the close {at_close}, on movers {on_movers} of {n}");
-    assert!(on_movers as f64 > 0.05 * n, "{on_movers}");
-    assert!(at_open as f64 >= 0.999 * n, "{at_open}");
-    assert!((at_close as f64) < 0.99 * n, "{at_close}");
+    check_ray_list(
+        &desc,
+        &scene,
+        &trace_rays_cpu(&scene, &ray_list(&scene)),
+        "CPU",
+    );
 }
 
 /// The camera and a teapot truck by the same 2 units: the teapot renders as in a

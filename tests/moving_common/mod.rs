@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 use glam::DVec3;
 use shutter_core::scene::{parse_scene, SceneDesc};
+use shutter_render::layout::{TraceHit, TraceRay};
 use shutter_render::sampling::{sample_1d, sample_2d, DIM_PIXEL, DIM_TIME};
 use shutter_render::twin::CameraTwin;
 use shutter_render::{load_obj_triangles, FrameCamera, Image, Scene};
@@ -283,3 +284,65 @@ irradiance = [2.0, 2.0, 2.0]
 [sky]
 radiance = [0.3, 0.4, 0.5]
 "#;
+
+/// The eye of [`THREE_MOVERS`].
+const EYE: DVec3 = DVec3::new(0.0, 0.5, 9.0);
+
+/// The world points of a 96×64 lattice over [−4, 3] × [−2, 2] on z = 0, across the movers.
+fn lattice() -> Vec<DVec3> {
+    (0..64)
+        .flat_map(|j| {
+            (0..96).map(move |i| {
+                DVec3::new(
+                    -4.0 + 7.0 * i as f64 / 95.0,
+                    -2.0 + 4.0 * j as f64 / 63.0,
+                    0.0,
+                )
+            })
+        })
+        .collect()
+}
+
+/// Closest-hit rays of [`THREE_MOVERS`]'s eye through [`lattice`], in render space.
+pub fn ray_list(scene: &Scene) -> Vec<TraceRay> {
+    lattice()
+        .iter()
+        .map(|&p| TraceRay {
+            origin: scene.to_render_space(EYE).to_array(),
+            tmax: 1e30,
+            direction: (p - EYE).normalize().as_vec3().to_array(),
+            any_hit: 0,
+        })
+        .collect()
+}
+
+/// The ray list's hits (`hits` of [`ray_list`], traced by `device`) equal the brute-force
+/// oracle's triangle with every mesh at the shutter's opening for ≥ 99.9% of the rays,
+/// and under 99% with them at the close (the control: the movers moved), with over 5%
+/// of the rays on a mover.
+pub fn check_ray_list(desc: &SceneDesc, scene: &Scene, hits: &[TraceHit], device: &str) {
+    let objects: Vec<_> = desc
+        .meshes
+        .iter()
+        .map(|m| load_obj_triangles(&m.path).unwrap())
+        .collect();
+    let (open, close) = (desc.camera.shutter.open, desc.camera.shutter.close);
+    let targets = lattice();
+    assert_eq!(hits.len(), targets.len());
+    let (mut at_open, mut at_close, mut on_movers) = (0usize, 0usize, 0usize);
+    for (hit, &p) in hits.iter().zip(&targets) {
+        let got = scene.original_index(hit.primitive);
+        let d = (p - EYE).normalize();
+        let first = brute_force_hit(desc, &objects, EYE, d, open);
+        at_open += usize::from(got == first);
+        at_close += usize::from(got == brute_force_hit(desc, &objects, EYE, d, close));
+        on_movers += usize::from(first < 3 * 992);
+    }
+    let n = targets.len() as f64;
+    eprintln!(
+        "{device}: at the opening {at_open}, at the close {at_close}, on movers {on_movers} of {n}"
+    );
+    assert!(on_movers as f64 > 0.05 * n, "{on_movers}");
+    assert!(at_open as f64 >= 0.999 * n, "{at_open}");
+    assert!((at_close as f64) < 0.99 * n, "{at_close}");
+}
