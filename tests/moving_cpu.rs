@@ -4,7 +4,8 @@
 
 mod moving_common;
 
-use moving_common::{oracle, scene, tracking_shot, STILL, THREE_MOVERS};
+use moving_common::{check_ray_list, oracle, ray_list, scene, tracking_shot, STILL, THREE_MOVERS};
+use shutter_render::trace_rays_cpu;
 use shutter_render::{render_cpu, FrameCamera, Image, RenderJob, Scene};
 
 /// Every primary ray of sample 0 against a brute-force oracle at its exact time: the
@@ -21,6 +22,20 @@ fn primary_hits_match_a_brute_force_oracle_at_each_rays_time() {
     let job = RenderJob::new(&scene, &camera, s).unwrap();
     let image = render_cpu(&job, &mut |_, _| {});
     oracle(&desc, &scene, &camera, &image, 3 * 992).check("CPU");
+}
+
+/// The ray list carries no time: `trace_rays_cpu` places every moving mesh at the
+/// shutter's opening (checked against the brute-force oracle, `check_ray_list`).
+#[test]
+fn the_ray_list_places_moving_meshes_at_the_opening() {
+    let desc = scene(THREE_MOVERS);
+    let scene = Scene::load(&desc).unwrap();
+    check_ray_list(
+        &desc,
+        &scene,
+        &trace_rays_cpu(&scene, &ray_list(&scene)),
+        "CPU",
+    );
 }
 
 /// The camera and a teapot truck by the same 2 units: the teapot renders as in a

@@ -65,23 +65,7 @@ impl CameraDesc {
         let path = motion.as_camera_path();
         self.table_policy(path, motion.is_static(), width, height, || {
             let (open, close) = (self.shutter.open, self.shutter.close);
-            let fine = CameraTable::uniform(path, open, close, DISTANCE_SAMPLES + 1);
-            let matrices: Vec<_> = fine.entries().iter().map(|e| e.world_from_camera).collect();
-            let moving = MotionBounds::from_table(&matrices, object);
-            let moving = moving.grown(0.1 * (moving.max - moving.min).length());
-            let min_fov_deg = self
-                .path
-                .keys()
-                .iter()
-                .map(|k| k.fov_deg)
-                .fold(f64::INFINITY, f64::min);
-            let budget = ObjectBudget {
-                height,
-                aspect: width as f64 / height as f64,
-                min_fov_deg,
-                min_distance: box_distance(&self.eye_bounds(), &moving),
-                max_error_px: self.max_error_px,
-            };
+            let budget = self.object_budget(motion, object, width, height);
             Ok(CameraTable::auto_object(
                 path,
                 open,
@@ -91,6 +75,37 @@ impl CameraDesc {
                 budget,
             ))
         })
+    }
+
+    /// The pixel budget that [`CameraDesc::object_table`]'s `auto` meets for a moving
+    /// mesh with object-space box `object` in a `width` × `height` frame (its distance
+    /// and fov as described there), for measuring other tables against the same budget.
+    pub fn object_budget(
+        &self,
+        motion: &TransformPath,
+        object: &Aabb,
+        width: u32,
+        height: u32,
+    ) -> ObjectBudget {
+        let path = motion.as_camera_path();
+        let (open, close) = (self.shutter.open, self.shutter.close);
+        let fine = CameraTable::uniform(path, open, close, DISTANCE_SAMPLES + 1);
+        let matrices: Vec<_> = fine.entries().iter().map(|e| e.world_from_camera).collect();
+        let moving = MotionBounds::from_table(&matrices, object);
+        let moving = moving.grown(0.1 * (moving.max - moving.min).length());
+        let min_fov_deg = self
+            .path
+            .keys()
+            .iter()
+            .map(|k| k.fov_deg)
+            .fold(f64::INFINITY, f64::min);
+        ObjectBudget {
+            height,
+            aspect: width as f64 / height.max(1) as f64,
+            min_fov_deg,
+            min_distance: box_distance(&self.eye_bounds(), &moving),
+            max_error_px: self.max_error_px,
+        }
     }
 }
 
@@ -186,6 +201,37 @@ mod tests {
                 height: 240
             }
         );
+    }
+
+    /// A camera of one key and no `shutter` is a still frame at its key's time: the
+    /// shutter is [t, t], not [0, 1], so a moving mesh sits where its path is at t (one
+    /// entry), here x = 4·0.25 = 1 on a mesh translating from x = 0 at 0 to x = 4 at 1.
+    #[test]
+    fn one_camera_key_shutters_at_its_time() {
+        let text = "[camera]\n[[camera.keys]]\ntime = 0.25\neye = [0.0, 0.0, 5.0]\nlook = [0.0, 0.0, 0.0]\nup = [0.0, 1.0, 0.0]\nfov = 40.0\n[[mesh]]\npath = \"m.obj\"\n[[mesh.keys]]\ntime = 0.0\ntranslate = [0.0, 0.0, 0.0]\n[[mesh.keys]]\ntime = 1.0\ntranslate = [4.0, 0.0, 0.0]\n";
+        let desc = crate::scene::parse_scene(text, std::path::Path::new("s.toml")).unwrap();
+        let cam = &desc.camera;
+        assert_eq!((cam.shutter.open, cam.shutter.close), (0.25, 0.25));
+        assert_eq!(cam.render_origin(), DVec3::new(0.0, 0.0, 5.0));
+        let motion = desc.meshes[0].motion.as_ref().unwrap();
+        let unit = Aabb {
+            min: DVec3::splat(-1.0),
+            max: DVec3::ONE,
+        };
+        for table in [TableSize::Auto, TableSize::Fixed(8)] {
+            let cam = CameraDesc {
+                table,
+                ..cam.clone()
+            };
+            let Ok(FrameTable::Table { table, .. }) = cam.object_table(motion, &unit, 64, 48)
+            else {
+                panic!("a table")
+            };
+            for e in table.entries() {
+                let x = e.world_from_camera.w_axis.truncate();
+                assert!((x - DVec3::new(1.0, 0.0, 0.0)).length() < 1e-12, "{x}");
+            }
+        }
     }
 
     #[test]
