@@ -22,6 +22,17 @@ override SCENE_LIGHTS: u32 = 3u;
 // folds the instance loop away and traverses its one tree exactly as before.
 override SCENE_INSTANCES: u32 = 1u;
 
+// Parts of the render kernel switched off to measure where its time goes (the benchmark's
+// breakdown; 0 in every render): PROFILE_NO_SHADOW_TRACE takes every shadow ray as
+// unoccluded without tracing it, PROFILE_NO_TRACE traces nothing (the camera ray's
+// direction is accumulated).
+override PROFILE: u32 = 0u;
+// 1: the traversal stack is a private array instead of the workgroup's (a measured
+// choice: the benchmark's breakdown times both; 0 in every render).
+override PRIVATE_STACK: u32 = 0u;
+const PROFILE_NO_SHADOW_TRACE: u32 = 1u;
+const PROFILE_NO_TRACE: u32 = 2u;
+
 // A primitive id that means "no hit".
 const MISS: u32 = 0xffffffffu;
 // Set in a primitive id when a camera ray hit area light number (id & ~LIGHT_HIT_BIT).
@@ -141,14 +152,14 @@ struct ExactKey {
     _pad1: f32,
 }
 
-// One dispatch: a tile of the image and a sample index.
+// One dispatch: a tile of the image and its samples sample_index .. + sample_count.
 struct PassParams {
     tile_x: u32,
     tile_y: u32,
     tile_width: u32,
     tile_height: u32,
     sample_index: u32,
-    _pad0: u32,
+    sample_count: u32,
     _pad1: u32,
     _pad2: u32,
 }

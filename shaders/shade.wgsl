@@ -58,7 +58,10 @@ fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u
     // What the current shadow ray adds if nothing blocks it.
     var unoccluded = vec3<f32>(0.0);
     loop {
-        let hit = trace_scene(ray, tmax, any_hit, time);
+        var hit = Hit(tmax, MISS);
+        if stage == 0u || (PROFILE & PROFILE_NO_SHADOW_TRACE) == 0u {
+            hit = trace_scene(ray, tmax, any_hit, time);
+        }
         if stage == 0u {
             t = hit.t;
             primitive = hit.primitive;
@@ -138,8 +141,10 @@ fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u
     return Radiance(rgb, t, primitive);
 }
 
-// One invocation per pixel sample: pixel (tile_x + gid.x, tile_y + gid.y), sample
-// pass_params.sample_index; sample 0 initialises the accumulator.
+// One invocation per pixel and pass: pixel (tile_x + gid.x, tile_y + gid.y), samples
+// sample_index .. sample_index + sample_count in order, summed in a register and written
+// once (the same f32 additions in the same order as one pass a sample); sample 0
+// initialises the accumulator.
 @compute @workgroup_size(WORKGROUP_X, WORKGROUP_Y)
 fn render(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invocation_index) li: u32) {
     lane = li;
@@ -150,21 +155,33 @@ fn render(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invocati
     let y = pass_params.tile_y + gid.y;
     let pixel = y * frame.width + x;
     let local = gid.y * pass_params.tile_width + gid.x;
-    let s = pass_params.sample_index;
-    let jitter = sample_2d(pixel, s, DIM_PIXEL, frame.seed);
-    let u = sample_1d(pixel, s, DIM_TIME, frame.seed);
-    let w = row_fraction(y, warp_shutter(u));
-    let time = camera.open * (1.0 - w) + camera.close * w;
-    let cam = camera_at(w, time);
-    let ray = generate_ray(vec2<f32>(f32(x) + jitter.x, f32(y) + jitter.y), cam);
-    let r = radiance(ray.origin, ray.direction, pixel, s, w);
-    if s == 0u {
-        accum[local] = vec4<f32>(r.rgb, r.t);
-        first_hit[local] = r.primitive;
-    } else {
-        let prev = accum[local];
-        accum[local] = vec4<f32>(prev.xyz + r.rgb, prev.w);
+    let first = pass_params.sample_index;
+    let end = first + pass_params.sample_count;
+    var sum = vec4<f32>(0.0);
+    if first != 0u {
+        sum = accum[local];
     }
+    for (var s = first; s < end; s += 1u) {
+        let jitter = sample_2d(pixel, s, DIM_PIXEL, frame.seed);
+        let u = sample_1d(pixel, s, DIM_TIME, frame.seed);
+        let w = row_fraction(y, warp_shutter(u));
+        let time = camera.open * (1.0 - w) + camera.close * w;
+        let cam = camera_at(w, time);
+        let ray = generate_ray(vec2<f32>(f32(x) + jitter.x, f32(y) + jitter.y), cam);
+        if (PROFILE & PROFILE_NO_TRACE) != 0u {
+            // The breakdown's floor: sampling, camera and accumulation, no traversal.
+            sum += vec4<f32>(ray.direction, 0.0);
+            continue;
+        }
+        let r = radiance(ray.origin, ray.direction, pixel, s, w);
+        if s == 0u {
+            sum = vec4<f32>(r.rgb, r.t);
+            first_hit[local] = r.primitive;
+        } else {
+            sum = vec4<f32>(sum.xyz + r.rgb, sum.w);
+        }
+    }
+    accum[local] = sum;
 }
 
 // The ray-list kernel: closest or any hit of each ray (render space).

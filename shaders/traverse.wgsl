@@ -130,9 +130,9 @@ fn intersect_triangle(tri: Triangle, ray: TraversalRay, tmax: f32) -> f32 {
 
 // Traverse for the closest hit (any_hit = false) or for any hit before tmax (any_hit = true).
 // The traversal stacks of a workgroup (≤ MAX_WORKGROUP_INVOCATIONS invocations), one
-// STACK_SIZE slice per invocation. On llvmpipe this is about 13% faster than a private
-// array (measured with the throughput example): private arrays with per-lane indices
-// become scattered scratch accesses.
+// STACK_SIZE slice per invocation. On llvmpipe this is faster than a private array
+// (PRIVATE_STACK = 1; `shutter bench`'s throughput breakdown measures both): private
+// arrays with per-lane indices become scattered scratch accesses.
 var<workgroup> wg_stack: array<vec2<u32>, WORKGROUP_STACK_ENTRIES>;
 // The invocation's slice: local_invocation_index, set by each entry point.
 var<private> lane: u32;
@@ -143,6 +143,7 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, tria
     // An empty scene is one all-zero node: no child is ever hit.
     var hit = Hit(tmax_in, MISS);
     let stack_base = lane * STACK_SIZE;
+    var private_stack: array<vec2<u32>, STACK_SIZE>;
     var stack_len = 0u;
     var current_group = vec2<u32>(0u, 0x80000000u);
     var primitive_group = vec2<u32>(0u, 0u);
@@ -172,7 +173,11 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, tria
             // (obvhs trees are shallower than STACK_SIZE; the guard keeps a malformed one
             // from writing into the next invocation's stack.)
             if (current_group.y & 0xff000000u) != 0u && stack_len < STACK_SIZE {
-                wg_stack[stack_base + stack_len] = current_group;
+                if PRIVATE_STACK != 0u {
+                    private_stack[stack_len] = current_group;
+                } else {
+                    wg_stack[stack_base + stack_len] = current_group;
+                }
                 stack_len += 1u;
             }
             let slot_index = (child_index_offset - 24u) ^ (ray.oct_inv4 & 0xffu);
@@ -191,7 +196,11 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, tria
                 break;
             }
             stack_len -= 1u;
-            current_group = wg_stack[stack_base + stack_len];
+            if PRIVATE_STACK != 0u {
+                current_group = private_stack[stack_len];
+            } else {
+                current_group = wg_stack[stack_base + stack_len];
+            }
         }
     }
     return hit;

@@ -8,7 +8,7 @@ use gpu_common::*;
 use shutter_core::scene::TableSize;
 use shutter_core::{Lookup, Scheme};
 use shutter_render::layout::{TraceRay, MISS};
-use shutter_render::{FrameCamera, Lighting, Material, Scene};
+use shutter_render::{FrameCamera, GpuRenderer, KernelOptions, Lighting, Material, Scene};
 
 /// GPU and CPU agree on the primitive of ≥ 99.9% of primary rays, and per pixel
 /// (|Δ| ≤ 2e-3 + 1% for all but 0.5% of the pixels, set on lavapipe: the rest are
@@ -63,6 +63,48 @@ fn renders_are_deterministic() {
     let a = render_gpu(&scene, &camera, &s);
     let b = render_gpu(&scene, &camera, &s);
     assert!(a.rgb == b.rgb && a.depth == b.depth && a.primitive == b.primitive);
+}
+
+/// Looping over samples inside the kernel sums the same f32 samples in the same order as
+/// one dispatch a sample: the image is bit-identical whatever the pass length, and with
+/// the traversal stack in private memory.
+#[test]
+fn passes_of_any_length_render_the_same_image() {
+    let desc = camera_desc(
+        Scheme::TrsSlerp,
+        shift_keys(),
+        Lookup::Linear,
+        TableSize::Fixed(16),
+    );
+    let camera = FrameCamera::new(&desc, 40, 24).unwrap();
+    let scene = lit_scene(
+        &cuboid(DVec3::splat(-0.5), DVec3::splat(0.5)),
+        camera.origin(),
+    );
+    let s = settings(40, 24, 5);
+    let whole = render_gpu(&scene, &camera, &s);
+    let (g, _) = gpu();
+    for (per_dispatch, private_stack) in [(1, false), (2, false), (3, true)] {
+        let r = GpuRenderer::new(&g.device)
+            .unwrap()
+            .with_options(KernelOptions {
+                samples_per_dispatch: per_dispatch,
+                private_stack,
+                ..KernelOptions::default()
+            });
+        let img = r
+            .render(
+                &g.device,
+                &g.queue,
+                &job(&scene, &camera, &s),
+                &mut |_, _| {},
+            )
+            .unwrap();
+        assert!(
+            img.rgb == whole.rgb && img.depth == whole.depth && img.primitive == whole.primitive,
+            "{per_dispatch} samples a dispatch, private stack {private_stack}"
+        );
+    }
 }
 
 fn white() -> Vec<Material> {

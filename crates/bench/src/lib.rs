@@ -22,6 +22,7 @@
 
 mod accuracy;
 mod analysis;
+mod breakdown;
 mod config;
 mod cpu_time;
 mod fit;

@@ -6,7 +6,9 @@
 //! 2. Primary-ray throughput on the dragon, GPU and CPU reference.
 //! 3. Samples per second with direct lighting from one area light, a box of walls
 //!    around the dragon.
-//! 4. The camera lookup's cost: nearest, linear and exact against a static camera, as
+//! 4. Where the lit kernel's time goes (`breakdown.rs`), on the lit box and on the peer
+//!    scene of `../shared/peers/` when it is there.
+//! 5. The camera lookup's cost: nearest, linear and exact against a static camera, as
 //!    a share of frame time.
 //!
 //! Every time is the best of several runs (the machine is shared); GPU and CPU, and
@@ -450,7 +452,55 @@ pub fn run(g: &GpuBench, assets: &Path, cfg: &ThroughputConfig, md: &mut String)
     setup.primary(md, &scene)?;
     let box_scene = setup.box_scene()?;
     setup.direct(md, &box_scene)?;
+    let lit = cfg.settings(BREAKDOWN_SPP);
+    let title = format!("lit box around {}", setup.mesh_name);
+    crate::breakdown::write(
+        g,
+        md,
+        &title,
+        &box_scene,
+        &setup.still,
+        &lit,
+        cfg.shade_rounds,
+    )?;
+    peer_breakdown(g, assets, cfg, md)?;
     setup.lookup(md, &box_scene, &scene)
+}
+
+/// Samples per pixel of the breakdown's frames.
+const BREAKDOWN_SPP: u32 = 4;
+
+/// The breakdown on the peer scene (`../shared/peers/peer.toml` beside the repository,
+/// issue 13) at the section's frame size, or a line saying it is absent.
+///
+/// # Errors
+/// When the scene is present but does not load, or a render fails.
+fn peer_breakdown(
+    g: &GpuBench,
+    assets: &Path,
+    cfg: &ThroughputConfig,
+    md: &mut String,
+) -> Result<()> {
+    let file = assets.join("../../shared/peers/peer.toml");
+    if !file.exists() {
+        let _ = writeln!(
+            md,
+            "\n## Where the lit kernel's time goes: the peer scene\n\nNot measured: {} is absent.",
+            file.display()
+        );
+        return Ok(());
+    }
+    let desc = shutter_core::scene::load_scene(&file)
+        .with_context(|| format!("loading {}", file.display()))?;
+    let scene = Scene::load(&desc)?;
+    let camera = FrameCamera::new(&desc.camera, cfg.width, cfg.height)?;
+    let title =
+        "the peer scene (../shared/peers/peer.toml, 165k triangles, one area light, moving camera)";
+    let settings = ImageSettings {
+        seed: desc.image.seed,
+        ..cfg.settings(BREAKDOWN_SPP)
+    };
+    crate::breakdown::write(g, md, title, &scene, &camera, &settings, cfg.shade_rounds)
 }
 
 /// Write `throughput.md` into `dir`: the title, the command and start time, then the

@@ -277,7 +277,7 @@ pub struct ExactKey {
 }
 const _: () = assert!(size_of::<ExactKey>() == 96);
 
-/// One dispatch: a tile and a sample index.
+/// One dispatch: a tile and a run of consecutive samples.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct PassParams {
@@ -289,10 +289,10 @@ pub struct PassParams {
     pub tile_width: u32,
     /// Tile height.
     pub tile_height: u32,
-    /// Sample index of this dispatch.
+    /// First sample index of this dispatch.
     pub sample_index: u32,
-    /// Padding.
-    pub _pad0: u32,
+    /// Samples of this dispatch: `sample_index .. sample_index + sample_count`.
+    pub sample_count: u32,
     /// Padding.
     pub _pad1: u32,
     /// Padding.

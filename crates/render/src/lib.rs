@@ -33,8 +33,9 @@ pub use camera::{FrameCamera, EXACT_SCHEMES};
 pub use cpu::{render_cpu, render_cpu_pixel, trace_rays_cpu};
 pub use error::RenderError;
 pub use gpu::{
-    no_adapter_error, Gpu, GpuRenderer, PipelineKey, PreparedScene, Tile, TilePlan, DRIVER_HINT,
-    MAX_TILE_PIXELS, SAMPLES_PER_SUBMIT, SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y,
+    no_adapter_error, Gpu, GpuRenderer, KernelOptions, PipelineKey, PreparedScene, Profile, Tile,
+    TilePlan, DRIVER_HINT, MAX_TILE_PIXELS, SAMPLES_PER_SUBMIT, SHADER_SOURCE, TRACE_WORKGROUP,
+    WORKGROUP_X, WORKGROUP_Y,
 };
 pub use image::{rmse, srgb8, Image};
 pub use job::RenderJob;

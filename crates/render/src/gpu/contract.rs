@@ -5,7 +5,7 @@
 use naga::{Expression, Literal, Module};
 
 use super::bindings::GROUPS;
-use super::pipelines::{SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y};
+use super::pipelines::{Profile, SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y};
 use crate::layout::{
     CameraLookup, LightSet, RenderMode, WarpCode, LIGHT_HIT_BIT, MAX_WORKGROUP_INVOCATIONS, MISS,
     NO_HIT_DISTANCE, STACK_SIZE,
@@ -53,7 +53,9 @@ fn override_default(m: &Module, name: &str) -> Literal {
 #[test]
 fn shared_constants_have_one_value() {
     let m = module();
-    let u32s: [(&str, u32); 23] = [
+    let u32s: [(&str, u32); 25] = [
+        ("PROFILE_NO_SHADOW_TRACE", Profile::NoShadowTrace as u32),
+        ("PROFILE_NO_TRACE", Profile::NoTrace as u32),
         ("MISS", MISS),
         ("LIGHT_HIT_BIT", LIGHT_HIT_BIT),
         ("STACK_SIZE", STACK_SIZE),
@@ -102,6 +104,8 @@ fn override_defaults_are_the_host_values() {
         ("CAMERA_LOOKUP", CameraLookup::default() as u32),
         ("SCENE_LIGHTS", LightSet::ALL.bits()),
         ("SCENE_INSTANCES", 1),
+        ("PROFILE", Profile::Full as u32),
+        ("PRIVATE_STACK", 0),
     ] {
         assert_eq!(
             override_default(&m, name),
@@ -120,6 +124,8 @@ fn override_defaults_are_the_host_values() {
         names,
         [
             "CAMERA_LOOKUP",
+            "PRIVATE_STACK",
+            "PROFILE",
             "RENDER_MODE",
             "SCENE_INSTANCES",
             "SCENE_LIGHTS",

@@ -1,5 +1,7 @@
-//! One frame on the GPU: the frame's uniforms, the pass table, a dispatch per sample and
-//! tile, and the readback.
+//! One frame on the GPU: the frame's uniforms, the pass table, a dispatch per pass (a run
+//! of consecutive samples, looped over in the kernel) and tile, and the readback.
+
+use std::ops::Range;
 
 use super::bindings::{FrameGroup, PassGroup, SceneGroup};
 use super::pipelines::{PipelineKey, WORKGROUP_X, WORKGROUP_Y};
@@ -31,20 +33,37 @@ fn frame_params(job: &RenderJob, node_count: u32) -> FrameParams {
     }
 }
 
-/// The pass table of one tile: a `PassParams` per sample, `stride` bytes apart (the
-/// uniform offset alignment).
-fn pass_table(tile: &Tile, spp: u32, stride: u64) -> Vec<u8> {
-    let mut table = vec![0u8; (stride * u64::from(spp)) as usize];
-    for s in 0..spp {
+/// The passes of one tile: runs of at most `per_dispatch` consecutive samples, grouped by
+/// submission (runs of `per_submit` samples), in sample order.
+fn passes(spp: u32, per_submit: u32, per_dispatch: u32) -> Vec<Vec<Range<u32>>> {
+    let (per_submit, per_dispatch) = (per_submit.max(1), per_dispatch.max(1));
+    (0..spp)
+        .step_by(per_submit as usize)
+        .map(|s0| {
+            let s1 = s0.saturating_add(per_submit).min(spp);
+            (s0..s1)
+                .step_by(per_dispatch as usize)
+                .map(|d| d..d.saturating_add(per_dispatch).min(s1))
+                .collect()
+        })
+        .collect()
+}
+
+/// The pass table of one tile: a `PassParams` per pass, `stride` bytes apart (the uniform
+/// offset alignment).
+fn pass_table(tile: &Tile, passes: &[Range<u32>], stride: u64) -> Vec<u8> {
+    let mut table = vec![0u8; (stride * passes.len() as u64) as usize];
+    for (i, run) in passes.iter().enumerate() {
         let p = PassParams {
             tile_x: tile.x,
             tile_y: tile.y,
             tile_width: tile.width,
             tile_height: tile.height,
-            sample_index: s,
+            sample_index: run.start,
+            sample_count: run.end - run.start,
             ..Default::default()
         };
-        let at = (stride * u64::from(s)) as usize;
+        let at = (stride * i as u64) as usize;
         table[at..at + size_of::<PassParams>()].copy_from_slice(bytemuck::bytes_of(&p));
     }
     table
@@ -72,6 +91,7 @@ impl GpuRenderer {
         job: &RenderJob,
         progress: &mut dyn FnMut(u64, u64),
     ) -> Result<Image, RenderError> {
+        let options = self.options;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let (scene, settings) = (job.scene(), *job.settings());
         let camera = CameraTwin::new(job.camera(), scene.origin());
@@ -83,6 +103,8 @@ impl GpuRenderer {
                 sun: scene.sun.is_some(),
             },
             instances: scene.has_moving_meshes(),
+            profile: options.profile,
+            private_stack: options.private_stack,
         };
         let frame = FrameGroup::upload(device, &frame_params(job, prepared.node_count), &camera);
         let limits = device.limits();
@@ -116,16 +138,21 @@ impl GpuRenderer {
         let mut done = 0u64;
         progress(0, total);
         for tile in plan.tiles() {
-            let table = pass_table(&tile, settings.spp, self.pass_stride);
-            queue.write_buffer(&pass.pass_params, 0, &table);
             let per_submit = TilePlan::samples_per_submit(&tile, settings.spp);
-            let mut s0 = 0;
-            while s0 < settings.spp {
-                let s1 = (s0 + per_submit).min(settings.spp);
-                dispatch_samples(device, queue, &bound, &tile, s0..s1)?;
-                done += tile.pixels() * u64::from(s1 - s0);
+            let submits = passes(settings.spp, per_submit, options.samples_per_dispatch);
+            let flat: Vec<Range<u32>> = submits.iter().flatten().cloned().collect();
+            queue.write_buffer(
+                &pass.pass_params,
+                0,
+                &pass_table(&tile, &flat, self.pass_stride),
+            );
+            let mut first = 0;
+            for submit in &submits {
+                dispatch_passes(device, queue, &bound, &tile, first..first + submit.len())?;
+                first += submit.len();
+                let samples = submit.last().map_or(0, |r| r.end) - submit[0].start;
+                done += tile.pixels() * u64::from(samples);
                 progress(done, total);
-                s0 = s1;
             }
             let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("readback"),
@@ -148,13 +175,14 @@ impl GpuRenderer {
     }
 }
 
-/// One submission: a dispatch per sample in `samples` over `tile`, then wait.
-fn dispatch_samples(
+/// One submission: the dispatches of passes `passes` (indices into the pass table) over
+/// `tile`, then wait.
+fn dispatch_passes(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     bound: &Bound,
     tile: &Tile,
-    samples: std::ops::Range<u32>,
+    passes: Range<usize>,
 ) -> Result<(), RenderError> {
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
         label: Some("samples"),
@@ -167,11 +195,11 @@ fn dispatch_samples(
         cpass.set_pipeline(&bound.pipeline);
         cpass.set_bind_group(SceneGroup::GROUP, bound.scene, &[]);
         cpass.set_bind_group(FrameGroup::GROUP, &bound.frame, &[]);
-        for s in samples {
+        for i in passes {
             cpass.set_bind_group(
                 PassGroup::GROUP,
                 &bound.pass,
-                &[(bound.stride * u64::from(s)) as u32],
+                &[(bound.stride * i as u64) as u32],
             );
             cpass.dispatch_workgroups(
                 tile.width.div_ceil(WORKGROUP_X),
@@ -185,4 +213,41 @@ fn dispatch_samples(
         .poll(wgpu::PollType::wait_indefinitely())
         .map_err(|e| RenderError::Gpu(format!("waiting for a pass: {e}")))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::passes;
+
+    /// The passes cover 0..spp once, in order, each within `per_dispatch` samples and
+    /// inside its submission.
+    #[test]
+    fn passes_partition_the_samples_in_order() {
+        for (spp, per_submit, per_dispatch) in [
+            (64, 6, u32::MAX),
+            (64, 6, 1),
+            (64, 6, 4),
+            (3, 3, u32::MAX),
+            (1, 1, 1),
+            (7, 100, 2),
+        ] {
+            let submits = passes(spp, per_submit, per_dispatch);
+            let mut next = 0;
+            for (k, submit) in submits.iter().enumerate() {
+                let first = k as u32 * per_submit;
+                for run in submit {
+                    assert_eq!(run.start, next, "{spp} {per_submit} {per_dispatch}");
+                    assert!(run.end > run.start && run.end - run.start <= per_dispatch);
+                    assert!(run.start >= first && run.end <= first + per_submit);
+                    next = run.end;
+                }
+            }
+            assert_eq!(next, spp);
+        }
+        // The default: one dispatch per submission.
+        let whole = passes(64, 6, u32::MAX);
+        assert!(whole.iter().all(|submit| submit.len() == 1));
+        assert_eq!((whole[0][0].clone(), whole[10][0].clone()), (0..6, 60..64));
+        assert_eq!(passes(3, 3, 1), [[0..1, 1..2, 2..3]]);
+    }
 }

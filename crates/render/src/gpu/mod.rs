@@ -12,7 +12,9 @@ mod tiles;
 mod trace;
 
 pub use device::{no_adapter_error, Gpu, DRIVER_HINT};
-pub use pipelines::{PipelineKey, SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y};
+pub use pipelines::{
+    PipelineKey, Profile, SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y,
+};
 pub use tiles::{Tile, TilePlan, MAX_TILE_PIXELS, SAMPLES_PER_SUBMIT};
 
 use bindings::{FrameGroup, PassGroup, RayGroup, SceneGroup};
@@ -45,6 +47,33 @@ pub struct GpuRenderer {
     pipelines: Pipelines,
     /// Bytes between two `PassParams` in the pass table (the uniform offset alignment).
     pass_stride: u64,
+    /// How frames are dispatched and which parts of the kernel run.
+    options: KernelOptions,
+}
+
+/// How [`GpuRenderer`] runs a frame's kernel: the defaults render; the benchmark changes
+/// them to measure where the time goes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct KernelOptions {
+    /// Most samples one dispatch traces per pixel (a loop in the kernel, summed in a
+    /// register); `u32::MAX` (the default): every sample of a submission in one dispatch.
+    /// 1 is one dispatch per sample. The image is the same for every value.
+    pub samples_per_dispatch: u32,
+    /// Parts of the kernel switched off ([`Profile::Full`]: none).
+    pub profile: Profile,
+    /// The traversal stack in a private array instead of workgroup memory (false, the
+    /// default, is faster on lavapipe; the image is the same).
+    pub private_stack: bool,
+}
+
+impl Default for KernelOptions {
+    fn default() -> KernelOptions {
+        KernelOptions {
+            samples_per_dispatch: u32::MAX,
+            profile: Profile::Full,
+            private_stack: false,
+        }
+    }
 }
 
 impl GpuRenderer {
@@ -69,7 +98,24 @@ impl GpuRenderer {
             layouts,
             pipelines,
             pass_stride,
+            options: KernelOptions::default(),
         })
+    }
+
+    /// The renderer with `options` for its later frames.
+    pub fn with_options(mut self, options: KernelOptions) -> GpuRenderer {
+        self.options = options;
+        self
+    }
+
+    /// Set the options of later frames.
+    pub fn set_options(&mut self, options: KernelOptions) {
+        self.options = options;
+    }
+
+    /// The options frames run with.
+    pub fn options(&self) -> KernelOptions {
+        self.options
     }
 
     /// Upload a scene's BVH nodes, triangles, materials and lights.

@@ -37,6 +37,25 @@ pub struct PipelineKey {
     /// `SCENE_INSTANCES`: the scene has moving meshes (false: the kernel traverses the
     /// static tree only, as before instances existed).
     pub instances: bool,
+    /// `PROFILE`: parts of the kernel switched off for the benchmark's breakdown
+    /// ([`Profile::Full`] in every render).
+    pub profile: Profile,
+    /// `PRIVATE_STACK`: the traversal stack in a private array (false: in workgroup
+    /// memory, as every render).
+    pub private_stack: bool,
+}
+
+/// Parts of the render kernel switched off to measure where its time goes (the `PROFILE`
+/// override). Only [`Profile::Full`] renders the image; the others are for timing.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Profile {
+    /// The whole kernel.
+    #[default]
+    Full = 0,
+    /// Shadow rays are taken as unoccluded without being traced.
+    NoShadowTrace = 1,
+    /// Nothing is traced: sampling, the camera and accumulation only.
+    NoTrace = 2,
 }
 
 impl PipelineKey {
@@ -47,6 +66,8 @@ impl PipelineKey {
         lights: LightSet::ALL,
         // The general kernel: a static scene's placeholder instance has an empty box.
         instances: true,
+        profile: Profile::Full,
+        private_stack: false,
     };
 }
 
@@ -74,6 +95,8 @@ fn create_pipeline(
         ("CAMERA_LOOKUP", f64::from(key.lookup as u32)),
         ("SCENE_LIGHTS", f64::from(key.lights.bits())),
         ("SCENE_INSTANCES", f64::from(u32::from(key.instances))),
+        ("PROFILE", f64::from(key.profile as u32)),
+        ("PRIVATE_STACK", f64::from(u32::from(key.private_stack))),
     ];
     device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
         label: Some(entry),
