@@ -523,7 +523,11 @@ fn moving_objects_render_on_gpu_and_cpu() {
     let gpu = d.join("gpu.png");
     let cpu = d.join("cpu.png");
     let small = ["--size", "60x40", "--spp", "4"];
-    let o = run(&[&["render", s(&scene), "-o", s(&gpu)][..], &small[..]].concat());
+    let o = run(&[
+        &["render", s(&scene), "-o", s(&gpu), "--device", "gpu"][..],
+        &small[..],
+    ]
+    .concat());
     assert!(o.status.success(), "{}", stderr(&o));
     let o = run(&[
         &["render", s(&scene), "-o", s(&cpu), "--cpu"][..],
@@ -544,4 +548,122 @@ fn moving_objects_render_on_gpu_and_cpu() {
         off * 200 <= 60 * 40,
         "{off} pixels differ by more than 2/255"
     );
+}
+
+/// An area light for `small_scene`: the scene traces shadow rays.
+const AREA_LIGHT: &str = "\n[[area_light]]\ncorner = [-0.5, 2.0, -0.5]\nedge_u = [1.0, 0.0, 0.0]\nedge_v = [0.0, 0.0, 1.0]\nemission = [5.0, 5.0, 5.0]\n";
+
+/// True when `shutter info` names an adapter that runs on the CPU (lavapipe here).
+fn adapter_runs_on_cpu() -> bool {
+    let o = run(&["info"]);
+    assert!(o.status.success(), "no Vulkan adapter? {}", stderr(&o));
+    let first = String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .next()
+        .unwrap_or_default()
+        .to_string();
+    first.ends_with("(Cpu)")
+}
+
+/// Issue 13: `--device auto` (the default) renders a lit scene on the CPU reference when
+/// the adapter runs on the CPU, with a one-line notice, to the same picture as
+/// `--device cpu`; an unlit scene and `--device gpu` stay on the adapter.
+#[test]
+fn device_auto_picks_the_cpu_reference_for_lit_scenes_on_a_cpu_adapter() {
+    let d = scratch("device_auto");
+    let lit = small_scene(&d, AREA_LIGHT);
+    let on_cpu = adapter_runs_on_cpu();
+    let (auto, cpu, gpu) = (d.join("auto.png"), d.join("cpu.png"), d.join("gpu.png"));
+    let o = run(&["render", s(&lit), "-o", s(&auto)]);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    let o = run(&["render", s(&lit), "-o", s(&cpu), "--device", "cpu"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("notice"), "{}", stderr(&o));
+    let o = run(&["render", s(&lit), "-o", s(&gpu), "--device", "gpu"]);
+    let gpu_err = stderr(&o);
+    assert!(o.status.success(), "{gpu_err}");
+    assert!(
+        !gpu_err.contains("notice") && !gpu_err.contains("CPU reference"),
+        "{gpu_err}"
+    );
+    let bytes = |p: &Path| std::fs::read(p).unwrap();
+    if on_cpu {
+        assert!(
+            err.contains("notice: the only GPU adapter") && err.contains("--device gpu"),
+            "{err}"
+        );
+        assert_eq!(
+            err.trim().lines().count(),
+            2,
+            "a notice and the closing line:\n{err}"
+        );
+        assert!(err.contains("on CPU reference tracer"), "{err}");
+        assert_eq!(
+            bytes(&auto),
+            bytes(&cpu),
+            "auto rendered on the CPU reference"
+        );
+    } else {
+        assert!(
+            !err.contains("notice") && !err.contains("CPU reference"),
+            "{err}"
+        );
+        assert_eq!(bytes(&auto), bytes(&gpu), "auto rendered on the adapter");
+    }
+    // Unlit: the adapter, whatever it is.
+    let unlit = small_scene(&d, "");
+    let o = run(&["render", s(&unlit), "-o", s(&auto)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        !stderr(&o).contains("notice") && !stderr(&o).contains("CPU reference"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+/// Issue 13: `--device gpu` without an adapter is bad input (exit 2) naming the driver
+/// package, and writes nothing; `--cpu` is `--device cpu` and may not be combined with
+/// `--device`; an unknown device is refused.
+#[test]
+fn device_gpu_without_an_adapter_and_bad_device_arguments() {
+    let d = scratch("device_gpu");
+    let scene = small_scene(&d, "");
+    let out = d.join("out.png");
+    let o = run_without_vulkan(&["render", s(&scene), "-o", s(&out), "--device", "gpu"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--device gpu: no Vulkan adapter")
+            && stderr(&o).contains("mesa-vulkan-drivers"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!out.exists());
+    let o = run(&[
+        "render",
+        s(&scene),
+        "-o",
+        s(&out),
+        "--cpu",
+        "--device",
+        "gpu",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--device"), "{}", stderr(&o));
+    let o = run(&["render", s(&scene), "-o", s(&out), "--device", "tpu"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("tpu"), "{}", stderr(&o));
+    assert!(!out.exists());
+    let o = run(&[
+        "compare",
+        s(&scene),
+        "-o",
+        s(&out),
+        "--spp",
+        "1",
+        "--device",
+        "cpu",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("CPU reference"), "{}", stderr(&o));
 }

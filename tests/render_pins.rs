@@ -33,7 +33,7 @@ struct Pin {
     args: &'static [&'static str],
     /// Output file name (its extension picks the format).
     out: &'static str,
-    /// Hash on the CPU reference (`--cpu` appended).
+    /// Hash on the CPU reference (`--device cpu` appended).
     cpu: u64,
     /// Hash on lavapipe.
     gpu: u64,
@@ -49,9 +49,16 @@ fn args_of(pin: &Pin, out: &Path, cpu: bool) -> Vec<String> {
         .collect();
     if a[0] != "path" {
         a.extend(SMALL.iter().map(|s| s.to_string()));
-        if cpu {
-            a.push("--cpu".into());
-        }
+        // The GPU pins are the adapter's renders: `--device auto` would take the CPU
+        // reference for a lit scene on lavapipe.
+        a.extend(
+            if cpu {
+                ["--device", "cpu"]
+            } else {
+                ["--device", "gpu"]
+            }
+            .map(String::from),
+        );
     }
     a
 }

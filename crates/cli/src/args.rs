@@ -9,6 +9,8 @@ use shutter_core::scene::{TableSize, MAX_IMAGE_SIDE};
 use shutter_core::table::TABLE_FIXED_MAX;
 use shutter_core::{Lookup, Scheme};
 
+use crate::device::DeviceChoice;
+
 /// Shutter: camera motion blur done right, fast, and measured.
 #[derive(Parser, Debug)]
 #[command(name = "shutter", version, about)]
@@ -132,9 +134,24 @@ pub struct Overrides {
     /// Image size WxH (overrides [image].width and height).
     #[arg(long, value_name = "WxH", allow_hyphen_values = true, value_parser = parse_size)]
     pub size: Option<(u32, u32)>,
-    /// Use the CPU reference tracer instead of the GPU.
-    #[arg(long)]
+    /// Where to render: `auto` takes the GPU unless the CPU reference is faster here (no
+    /// adapter, or a CPU-emulated one such as lavapipe with a lit scene).
+    #[arg(long, value_enum, default_value_t = DeviceChoice::Auto)]
+    pub device: DeviceChoice,
+    /// Use the CPU reference tracer instead of the GPU (the same as `--device cpu`).
+    #[arg(long, conflicts_with = "device")]
     pub cpu: bool,
+}
+
+impl Overrides {
+    /// The device asked for, `--cpu` included.
+    pub fn device(&self) -> DeviceChoice {
+        if self.cpu {
+            DeviceChoice::Cpu
+        } else {
+            self.device
+        }
+    }
 }
 
 /// `shutter render`.

@@ -118,7 +118,7 @@ fn render(a: RenderArgs) -> Result<()> {
     let camera =
         FrameCamera::new(&desc.camera, settings.width, settings.height).map_err(render_error)?;
     let job = RenderJob::new(&scene, &camera, &settings).map_err(render_error)?;
-    let device = Device::open(a.overrides.cpu)?;
+    let device = Device::open(a.overrides.device(), &scene)?;
     let start = Instant::now();
     let image = device.render(&job, "render")?;
     let seconds = start.elapsed().as_secs_f64();
@@ -144,7 +144,7 @@ fn compare(a: CompareArgs) -> Result<()> {
     apply_overrides(&mut desc, None, &a.overrides)?;
     let scene = Scene::load(&desc).map_err(render_error)?;
     let settings = desc.image;
-    let device = Device::open(a.overrides.cpu)?;
+    let device = Device::open(a.overrides.device(), &scene)?;
     let start = Instant::now();
     let mut tiles = Vec::new();
     for scheme in Scheme::ALL {

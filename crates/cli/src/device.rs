@@ -1,13 +1,39 @@
-//! Where a render runs: the GPU (any Vulkan adapter, lavapipe included), or the CPU
-//! reference when asked to or when no adapter exists; with a progress bar on a terminal.
+//! Where a render runs (`--device gpu|cpu|auto`): the GPU (any Vulkan adapter, lavapipe
+//! included), or the CPU reference when asked to, when no adapter exists, or (`auto`) when
+//! the only adapter emulates a GPU on the CPU and the CPU reference is faster for the
+//! scene; with a progress bar on a terminal.
 
 use std::io::IsTerminal;
 
 use anyhow::Result;
+use clap::ValueEnum;
 use indicatif::{ProgressBar, ProgressStyle};
-use shutter_render::{render_cpu, Gpu, GpuRenderer, Image, RenderError, RenderJob};
+use shutter_render::{render_cpu, Gpu, GpuRenderer, Image, RenderError, RenderJob, Scene};
 
-use crate::error::render_error;
+use crate::error::{bad, render_error};
+
+/// The device `--device` asks for.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum DeviceChoice {
+    /// The GPU, except where the CPU reference is faster: no adapter, or a CPU-emulated
+    /// adapter (lavapipe, SwiftShader) with a lit scene ([`cpu_is_faster`]).
+    #[default]
+    Auto,
+    /// The GPU; no adapter is an error.
+    Gpu,
+    /// The CPU reference tracer.
+    Cpu,
+}
+
+/// The rule of `--device auto`: the CPU reference where the adapter runs on the CPU
+/// (`adapter_on_cpu`, [`Gpu::runs_on_cpu`]: lavapipe, SwiftShader) and the
+/// scene is lit (area lights or a sun, i.e. shadow rays). `shutter bench`'s throughput
+/// section measures why: on lavapipe (2 cores, Mesa 22.3.6) the lit kernel ran at
+/// 0.76–0.89× the CPU reference on the peer scene and the lit box, while primary rays ran
+/// at 1.3–1.5× (`docs/bench/throughput.md`, "Where the lit kernel's time goes").
+pub fn cpu_is_faster(adapter_on_cpu: bool, scene: &Scene) -> bool {
+    adapter_on_cpu && scene.is_lit()
+}
 
 /// The device a render runs on.
 pub enum Device {
@@ -23,20 +49,32 @@ pub enum Device {
 }
 
 impl Device {
-    /// The GPU, or the CPU reference with a notice when there is no adapter (or when
-    /// `force_cpu`).
-    pub fn open(force_cpu: bool) -> Result<Device> {
-        if force_cpu {
+    /// The device `choice` picks for `scene`: `cpu` the CPU reference; `gpu` the adapter
+    /// (none is bad input, exit 2); `auto` the adapter, or the CPU reference with a
+    /// one-line notice when there is none or when [`cpu_is_faster`] for this scene.
+    pub fn open(choice: DeviceChoice, scene: &Scene) -> Result<Device> {
+        if choice == DeviceChoice::Cpu {
             return Ok(Device::Cpu);
         }
         match Gpu::new() {
             Ok(gpu) => {
+                let info = &gpu.adapter_info;
+                if choice == DeviceChoice::Auto && cpu_is_faster(gpu.runs_on_cpu(), scene) {
+                    eprintln!(
+                        "notice: the only GPU adapter, {}, runs on the CPU, where the CPU reference tracer is faster for a lit scene: rendering on it (--device gpu to use the adapter).",
+                        info.name
+                    );
+                    return Ok(Device::Cpu);
+                }
                 let renderer = GpuRenderer::new(&gpu.device).map_err(render_error)?;
                 Ok(Device::Gpu {
                     gpu: Box::new(gpu),
                     renderer: Box::new(renderer),
                 })
             }
+            Err(RenderError::NoAdapter(msg)) if choice == DeviceChoice::Gpu => Err(bad(
+                anyhow::anyhow!("--device gpu: no Vulkan adapter: {msg}"),
+            )),
             Err(RenderError::NoAdapter(msg)) => {
                 // The message names the driver package to install (mesa-vulkan-drivers).
                 eprintln!(

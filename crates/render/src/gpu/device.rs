@@ -55,6 +55,12 @@ impl Gpu {
         })
     }
 
+    /// True when the adapter emulates a GPU on the CPU (wgpu's `DeviceType::Cpu`:
+    /// lavapipe, SwiftShader).
+    pub fn runs_on_cpu(&self) -> bool {
+        self.adapter_info.device_type == wgpu::DeviceType::Cpu
+    }
+
     /// Adapter name, driver, backend and the limits that matter here.
     pub fn describe(&self) -> String {
         let i = &self.adapter_info;
