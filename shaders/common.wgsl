@@ -33,6 +33,13 @@ override PRIVATE_STACK: u32 = 0u;
 const PROFILE_NO_SHADOW_TRACE: u32 = 1u;
 const PROFILE_NO_TRACE: u32 = 2u;
 
+// 1 when the scene's triangles span more than one binding (TRIANGLE_CHUNK): the kernel
+// then picks the chunk per triangle; 0 folds triangle_at to the first binding.
+override SPLIT_TRIANGLES: u32 = 0u;
+// Triangles per binding: 2^21 × 48 bytes = 96 MiB.
+const TRIANGLE_CHUNK_BITS: u32 = 21u;
+const TRIANGLE_CHUNK: u32 = 2097152u;
+
 // A primitive id that means "no hit".
 const MISS: u32 = 0xffffffffu;
 // Set in a primitive id when a camera ray hit area light number (id & ~LIGHT_HIT_BIT).
@@ -208,7 +215,13 @@ struct InstanceEntry {
 
 // Scene: one update per scene.
 @group(0) @binding(0) var<storage, read> nodes: array<vec4<u32>>;
+// Triangles TRIANGLE_CHUNK at a time across four bindings (a storage binding holds at
+// most 128 MiB on lavapipe): global triangle i is chunk i / TRIANGLE_CHUNK, element
+// i % TRIANGLE_CHUNK (triangle_at in traverse.wgsl). Unused chunks hold one dummy.
 @group(0) @binding(1) var<storage, read> triangles: array<Triangle>;
+@group(0) @binding(6) var<storage, read> triangles_1: array<Triangle>;
+@group(0) @binding(7) var<storage, read> triangles_2: array<Triangle>;
+@group(0) @binding(8) var<storage, read> triangles_3: array<Triangle>;
 @group(0) @binding(2) var<storage, read> materials: array<Material>;
 @group(0) @binding(3) var<storage, read> lights: array<AreaLight>;
 @group(0) @binding(4) var<storage, read> instances: array<InstanceRecord>;

@@ -102,6 +102,28 @@ fn intersect_node(index: u32, ray: TraversalRay, tmax: f32) -> vec4<u32> {
     return vec4<u32>(hit_mask, q1.x, q1.y, q0.w >> 24u);
 }
 
+// Global triangle i, from its chunk's binding (common.wgsl TRIANGLE_CHUNK).
+fn triangle_at(i: u32) -> Triangle {
+    if SPLIT_TRIANGLES == 0u {
+        return triangles[i];
+    }
+    let j = i & (TRIANGLE_CHUNK - 1u);
+    switch i >> TRIANGLE_CHUNK_BITS {
+        case 0u: {
+            return triangles[j];
+        }
+        case 1u: {
+            return triangles_1[j];
+        }
+        case 2u: {
+            return triangles_2[j];
+        }
+        default: {
+            return triangles_3[j];
+        }
+    }
+}
+
 // Möller–Trumbore (1997); the distance if tmin < t < tmax, else NO_HIT_DISTANCE.
 // CPU twin: crates/render/src/cpu.rs intersect_triangle.
 fn intersect_triangle(tri: Triangle, ray: TraversalRay, tmax: f32) -> f32 {
@@ -153,7 +175,7 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, tria
             let local = firstLeadingBit(primitive_group.y);
             primitive_group.y &= ~(1u << local);
             let id = primitive_group.x + local;
-            let t = intersect_triangle(triangles[triangle_base + id], ray, hit.t);
+            let t = intersect_triangle(triangle_at(triangle_base + id), ray, hit.t);
             if t < hit.t {
                 hit.t = t;
                 hit.primitive = id;
@@ -314,12 +336,12 @@ fn surface_at(primitive: u32, time: f32) -> Surface {
             }
         }
         let inst = instances[k];
-        let tri = triangles[inst.triangle_base + primitive - inst.slot_base];
+        let tri = triangle_at(inst.triangle_base + primitive - inst.slot_base);
         let m = instance_at(inst, time).world_from_object;
         let e1 = (m * vec4<f32>(tri.e1, 0.0)).xyz;
         let e2 = (m * vec4<f32>(tri.e2, 0.0)).xyz;
         return Surface(inst.material, cross(e1, e2));
     }
-    let tri = triangles[primitive];
+    let tri = triangle_at(primitive);
     return Surface(tri.material, cross(tri.e1, tri.e2));
 }

@@ -107,6 +107,53 @@ fn passes_of_any_length_render_the_same_image() {
     }
 }
 
+/// Issue 13: a mesh past one storage binding (3.0M triangles, 137 MiB of 48-byte
+/// triangles against lavapipe's 128 MiB binding limit) renders, its triangles read from
+/// two bindings (the second holds 30% of the plane, in the tree's spatial leaf order), and
+/// agrees with the CPU reference on the primitive of ≥ 99.9% of primary rays.
+#[test]
+fn a_mesh_past_one_binding_renders() {
+    let n = 1225; // n² cells, two triangles each: 3,001,250 triangles.
+    let (lo, step) = (-1.5, 3.0 / f64::from(n));
+    let mut tris = Vec::with_capacity(2 * (n * n) as usize);
+    for j in 0..n {
+        for i in 0..n {
+            let p = |a: u32, b: u32| {
+                DVec3::new(lo + f64::from(a) * step, lo + f64::from(b) * step, 0.0)
+            };
+            tris.push([p(i, j), p(i + 1, j), p(i + 1, j + 1)]);
+            tris.push([p(i, j), p(i + 1, j + 1), p(i, j + 1)]);
+        }
+    }
+    assert!(tris.len() > 1 << 21);
+    let eye = DVec3::new(0.2, 0.1, 3.0);
+    let keys = vec![
+        key(0.0, eye, DVec3::ZERO, DVec3::Y, 40.0),
+        key(1.0, eye, DVec3::ZERO, DVec3::Y, 40.0),
+    ];
+    let desc = camera_desc(Scheme::TrsSlerp, keys, Lookup::Nearest, TableSize::Fixed(1));
+    let camera = FrameCamera::new(&desc, 48, 32).unwrap();
+    let scene = Scene::from_triangles(
+        &tris,
+        &vec![0; tris.len()],
+        &white(),
+        &Lighting::default(),
+        camera.origin(),
+    )
+    .unwrap();
+    let s = settings(48, 32, 1);
+    let gpu = render_gpu(&scene, &camera, &s);
+    let cpu = render_cpu(&scene, &camera, &s);
+    let hits = gpu.primitive.iter().filter(|&&p| p != MISS).count();
+    assert!(hits > 48 * 32 / 2, "{hits} hits");
+    let same = same_primitive_fraction(&gpu, &cpu);
+    assert!(
+        same >= 0.999,
+        "{:.4}% of primary rays hit the same primitive",
+        100.0 * same
+    );
+}
+
 fn white() -> Vec<Material> {
     vec![Material {
         albedo: DVec3::splat(0.8),

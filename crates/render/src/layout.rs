@@ -6,6 +6,15 @@ use bytemuck::{Pod, Zeroable};
 /// `STACK_SIZE`: entries of one invocation's traversal stack; the host refuses a BVH
 /// deeper than this ([`crate::Scene`] checks it), so the shader never drops a node.
 pub const STACK_SIZE: u32 = 32;
+/// `TRIANGLE_CHUNK_BITS`: the shader's triangles come [`TRIANGLE_CHUNK`] at a time from
+/// [`TRIANGLE_BINDINGS`] storage bindings (2^21 × 48 bytes = 96 MiB each, under
+/// lavapipe's 128 MiB binding limit).
+pub const TRIANGLE_CHUNK_BITS: u32 = 21;
+/// `TRIANGLE_CHUNK`: triangles per binding.
+pub const TRIANGLE_CHUNK: u32 = 1 << TRIANGLE_CHUNK_BITS;
+/// The triangle bindings (`triangles`, `triangles_1` … `triangles_3`): a scene of up to
+/// `TRIANGLE_BINDINGS × TRIANGLE_CHUNK` (8,388,608) triangles binds.
+pub const TRIANGLE_BINDINGS: usize = 4;
 /// `MAX_WORKGROUP_INVOCATIONS`: the workgroup stack array holds this many traversal
 /// stacks, so no kernel's workgroup may be larger.
 pub const MAX_WORKGROUP_INVOCATIONS: u32 = 64;

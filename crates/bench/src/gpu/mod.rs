@@ -30,6 +30,7 @@ pub use scale::{frame_sweeps, triangle_sweep, FrameSweeps, MeshScale, ScaleConfi
 
 use crate::cpu_time;
 use crate::stats::Stat;
+use shutter_render::layout::{TRIANGLE_BINDINGS, TRIANGLE_CHUNK};
 
 /// Bytes of one triangle and one CWBVH node on the GPU.
 pub(crate) const TRIANGLE_BYTES: u64 = size_of::<shutter_render::layout::Triangle>() as u64;
@@ -79,12 +80,15 @@ impl GpuBench {
     pub(crate) fn prepare(&self, scene: &Scene) -> Result<PreparedScene, String> {
         let limits = self.gpu.device.limits();
         let binding = limits.max_storage_buffer_binding_size;
-        let tri = scene.triangle_count() as u64 * TRIANGLE_BYTES;
+        // The triangles bind TRIANGLE_CHUNK at a time over TRIANGLE_BINDINGS bindings.
+        let chunk = u64::from(TRIANGLE_CHUNK) * TRIANGLE_BYTES;
+        let tris = scene.triangle_count() as u64;
+        let most = TRIANGLE_BINDINGS as u64 * u64::from(TRIANGLE_CHUNK);
         let nodes = scene.node_count() as u64 * NODE_BYTES;
-        if tri > binding || nodes > binding || tri > limits.max_buffer_size {
+        if tris > most || chunk.min(tris * TRIANGLE_BYTES) > binding || nodes > binding {
             return Err(format!(
-                "the triangle buffer ({} MiB) or node buffer ({} MiB) exceeds the adapter's largest storage binding ({} MiB)",
-                tri >> 20,
+                "{tris} triangles (at most {most}, {} MiB a binding) or the node buffer ({} MiB) exceed the adapter's largest storage binding ({} MiB)",
+                chunk >> 20,
                 nodes >> 20,
                 binding >> 20
             ));

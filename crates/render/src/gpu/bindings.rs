@@ -12,7 +12,7 @@ use crate::layout::{
     self, CameraEntry, CameraParams, ExactKey, FrameParams, PassParams, TraceHit, TraceRay,
     Triangle,
 };
-use crate::layout::{InstanceEntry, InstanceRecord};
+use crate::layout::{InstanceEntry, InstanceRecord, TRIANGLE_BINDINGS, TRIANGLE_CHUNK};
 use crate::scene::Scene;
 use crate::twin::CameraTwin;
 
@@ -109,7 +109,8 @@ pub(crate) type Binding = (&'static str, u32);
 /// entries, `crate::instance`).
 pub(crate) struct SceneGroup {
     nodes: wgpu::Buffer,
-    triangles: wgpu::Buffer,
+    /// The triangles in chunks of `TRIANGLE_CHUNK` (a dummy where a chunk is unused).
+    triangles: [wgpu::Buffer; TRIANGLE_BINDINGS],
     materials: wgpu::Buffer,
     lights: wgpu::Buffer,
     instances: wgpu::Buffer,
@@ -120,13 +121,16 @@ impl SceneGroup {
     /// `@group(0)`.
     pub const GROUP: u32 = 0;
     /// (WGSL name, binding).
-    pub const BINDINGS: [Binding; 6] = [
+    pub const BINDINGS: [Binding; 9] = [
         ("nodes", 0),
         ("triangles", 1),
         ("materials", 2),
         ("lights", 3),
         ("instances", 4),
         ("instance_entries", 5),
+        ("triangles_1", 6),
+        ("triangles_2", 7),
+        ("triangles_3", 8),
     ];
 
     pub fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
@@ -141,21 +145,31 @@ impl SceneGroup {
                 storage_entry(b[3].1, true, size_of_u64::<layout::AreaLight>()),
                 storage_entry(b[4].1, true, size_of_u64::<InstanceRecord>()),
                 storage_entry(b[5].1, true, size_of_u64::<InstanceEntry>()),
+                storage_entry(b[6].1, true, size_of_u64::<Triangle>()),
+                storage_entry(b[7].1, true, size_of_u64::<Triangle>()),
+                storage_entry(b[8].1, true, size_of_u64::<Triangle>()),
             ],
         )
     }
 
-    /// Upload a scene's buffers.
-    pub fn upload(device: &wgpu::Device, scene: &Scene) -> SceneGroup {
+    /// Upload a scene's buffers; also says whether its triangles span more than one
+    /// binding (the `SPLIT_TRIANGLES` override).
+    pub fn upload(device: &wgpu::Device, scene: &Scene) -> (SceneGroup, bool) {
         let packed = GpuInstances::new(scene);
-        SceneGroup {
+        let mut chunks = packed.triangles.chunks(TRIANGLE_CHUNK as usize);
+        let triangles = std::array::from_fn(|_| {
+            storage_buffer(device, "triangles", chunks.next().unwrap_or(&[]))
+        });
+        let split = packed.triangles.len() > TRIANGLE_CHUNK as usize;
+        let group = SceneGroup {
             nodes: storage_buffer(device, "cwbvh nodes", &packed.nodes),
-            triangles: storage_buffer(device, "triangles", &packed.triangles),
+            triangles,
             materials: storage_buffer(device, "materials", &scene.materials),
             lights: storage_buffer(device, "lights", &scene.lights),
             instances: storage_buffer(device, "instances", &packed.records),
             instance_entries: storage_buffer(device, "instance entries", &packed.entries),
-        }
+        };
+        (group, split)
     }
 
     pub fn bind(&self, device: &wgpu::Device, layout: &wgpu::BindGroupLayout) -> wgpu::BindGroup {
@@ -166,11 +180,14 @@ impl SceneGroup {
             layout,
             &[
                 (b[0].1, self.nodes.as_entire_binding()),
-                (b[1].1, self.triangles.as_entire_binding()),
+                (b[1].1, self.triangles[0].as_entire_binding()),
                 (b[2].1, self.materials.as_entire_binding()),
                 (b[3].1, self.lights.as_entire_binding()),
                 (b[4].1, self.instances.as_entire_binding()),
                 (b[5].1, self.instance_entries.as_entire_binding()),
+                (b[6].1, self.triangles[1].as_entire_binding()),
+                (b[7].1, self.triangles[2].as_entire_binding()),
+                (b[8].1, self.triangles[3].as_entire_binding()),
             ],
         )
     }

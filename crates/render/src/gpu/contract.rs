@@ -8,7 +8,7 @@ use super::bindings::GROUPS;
 use super::pipelines::{Profile, SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y};
 use crate::layout::{
     CameraLookup, LightSet, RenderMode, WarpCode, LIGHT_HIT_BIT, MAX_WORKGROUP_INVOCATIONS, MISS,
-    NO_HIT_DISTANCE, STACK_SIZE,
+    NO_HIT_DISTANCE, STACK_SIZE, TRIANGLE_CHUNK, TRIANGLE_CHUNK_BITS,
 };
 use crate::sampling::{DIM_LIGHT, DIM_PIXEL, DIM_TIME, R1_ALPHA, R2_ALPHA_X, R2_ALPHA_Y};
 
@@ -53,7 +53,9 @@ fn override_default(m: &Module, name: &str) -> Literal {
 #[test]
 fn shared_constants_have_one_value() {
     let m = module();
-    let u32s: [(&str, u32); 25] = [
+    let u32s: [(&str, u32); 27] = [
+        ("TRIANGLE_CHUNK_BITS", TRIANGLE_CHUNK_BITS),
+        ("TRIANGLE_CHUNK", TRIANGLE_CHUNK),
         ("PROFILE_NO_SHADOW_TRACE", Profile::NoShadowTrace as u32),
         ("PROFILE_NO_TRACE", Profile::NoTrace as u32),
         ("MISS", MISS),
@@ -106,6 +108,7 @@ fn override_defaults_are_the_host_values() {
         ("SCENE_INSTANCES", 1),
         ("PROFILE", Profile::Full as u32),
         ("PRIVATE_STACK", 0),
+        ("SPLIT_TRIANGLES", 0),
     ] {
         assert_eq!(
             override_default(&m, name),
@@ -129,6 +132,7 @@ fn override_defaults_are_the_host_values() {
             "RENDER_MODE",
             "SCENE_INSTANCES",
             "SCENE_LIGHTS",
+            "SPLIT_TRIANGLES",
             "TRACE_WORKGROUP",
             "WORKGROUP_X",
             "WORKGROUP_Y"

@@ -105,6 +105,7 @@ impl GpuRenderer {
             instances: scene.has_moving_meshes(),
             profile: options.profile,
             private_stack: options.private_stack,
+            split_triangles: prepared.split_triangles,
         };
         let frame = FrameGroup::upload(device, &frame_params(job, prepared.node_count), &camera);
         let limits = device.limits();

@@ -30,6 +30,8 @@ use crate::scene::Scene;
 pub struct PreparedScene {
     bind_group: wgpu::BindGroup,
     node_count: u32,
+    /// The triangles span more than one binding (`SPLIT_TRIANGLES`).
+    split_triangles: bool,
     _buffers: SceneGroup,
 }
 
@@ -120,10 +122,11 @@ impl GpuRenderer {
 
     /// Upload a scene's BVH nodes, triangles, materials and lights.
     pub fn prepare(&self, device: &wgpu::Device, scene: &Scene) -> PreparedScene {
-        let buffers = SceneGroup::upload(device, scene);
+        let (buffers, split_triangles) = SceneGroup::upload(device, scene);
         PreparedScene {
             bind_group: buffers.bind(device, &self.layouts.scene),
             node_count: scene.bvh.nodes.len() as u32,
+            split_triangles,
             _buffers: buffers,
         }
     }

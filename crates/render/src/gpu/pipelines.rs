@@ -43,6 +43,9 @@ pub struct PipelineKey {
     /// `PRIVATE_STACK`: the traversal stack in a private array (false: in workgroup
     /// memory, as every render).
     pub private_stack: bool,
+    /// `SPLIT_TRIANGLES`: the scene's triangles span more than one binding
+    /// (`layout::TRIANGLE_CHUNK`).
+    pub split_triangles: bool,
 }
 
 /// Parts of the render kernel switched off to measure where its time goes (the `PROFILE`
@@ -68,6 +71,8 @@ impl PipelineKey {
         instances: true,
         profile: Profile::Full,
         private_stack: false,
+        // The ray-list kernel reads every binding, whatever the scene's size.
+        split_triangles: true,
     };
 }
 
@@ -97,6 +102,7 @@ fn create_pipeline(
         ("SCENE_INSTANCES", f64::from(u32::from(key.instances))),
         ("PROFILE", f64::from(key.profile as u32)),
         ("PRIVATE_STACK", f64::from(u32::from(key.private_stack))),
+        ("SPLIT_TRIANGLES", f64::from(u32::from(key.split_triangles))),
     ];
     device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
         label: Some(entry),
