@@ -330,6 +330,16 @@ fn check_throughput(out: &Path) {
             "## Camera lookup cost",
             "| lookup | frame (s) | vs static | share of frame |",
         ),
+        (
+            "## Where the lit kernel's time goes: lit box",
+            "| kernel | samples | frame (s) | Msamples/s | GPU / CPU reference |",
+        ),
+        (
+            "## Where the lit kernel's time goes: lit box",
+            "| part | s | share of the whole frame |",
+        ),
+        ("## Where the lit kernel's time goes: the peer scene", "\n"),
+        ("## Mitsuba 3 on the peer scene", "\n"),
     ] {
         let at = text
             .find(section)
@@ -343,6 +353,8 @@ fn check_throughput(out: &Path) {
             "GPU" | "GPU (wgpu compute)" => cells[4],
             c if c.starts_with("CPU reference") => cells[4],
             c if c.ends_with("_build") => cells[4],
+            // The breakdown's kernels: the rate is the fourth column too.
+            c if c.starts_with("whole kernel") || c.starts_with("no ") => cells[4],
             _ => continue,
         };
         let v = num(rate);

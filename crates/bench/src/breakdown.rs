@@ -140,13 +140,13 @@ pub(crate) fn write(
     );
     let _ = writeln!(
         md,
-        "| kernel | frame (s) | Msamples/s | GPU / CPU reference |"
+        "| kernel | samples | frame (s) | Msamples/s | GPU / CPU reference |"
     );
-    let _ = writeln!(md, "|---|---:|---:|---:|");
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|");
     for (v, t) in variants().iter().zip(&best) {
         let _ = writeln!(
             md,
-            "| {} | {:.3} | {:.2} | {:.2}× |",
+            "| {} | {samples} | {:.3} | {:.2} | {:.2}× |",
             v.name,
             t.as_secs_f64(),
             rate(*t),
@@ -155,7 +155,7 @@ pub(crate) fn write(
     }
     let _ = writeln!(
         md,
-        "| CPU reference (obvhs, {} threads) | {:.3} | {:.2} | 1.00× |",
+        "| CPU reference (obvhs, {} threads) | {samples} | {:.3} | {:.2} | 1.00× |",
         std::thread::available_parallelism().map_or(1, |n| n.get()),
         cpu.as_secs_f64(),
         rate(cpu)

@@ -464,7 +464,64 @@ pub fn run(g: &GpuBench, assets: &Path, cfg: &ThroughputConfig, md: &mut String)
         cfg.shade_rounds,
     )?;
     peer_breakdown(g, assets, cfg, md)?;
+    mitsuba(assets, cfg, md);
     setup.lookup(md, &box_scene, &scene)
+}
+
+/// Mitsuba 3 on the peer scene (issue 13, goal 2): `../shared/peers/mitsuba/render.py`
+/// (`llvm_ad_rgb`, `path2`, the moving sensor) at the section's frame size, its own
+/// printout quoted, when Python can import mitsuba; otherwise a notice, never a figure.
+fn mitsuba(assets: &Path, cfg: &ThroughputConfig, md: &mut String) {
+    let dir = assets.join("../../shared/peers/mitsuba");
+    let _ = writeln!(md, "\n## Mitsuba 3 on the peer scene\n");
+    let importable = std::process::Command::new("python3")
+        .args(["-c", "import mitsuba"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !dir.join("render.py").exists() || !importable {
+        let _ = writeln!(
+            md,
+            "Not measured: Mitsuba 3 is not importable by `python3` here, or {} is absent (install: `pip install mitsuba==3.9.1 drjit==1.5.0` and Debian's `libllvm19`, see `../shared/peers/README.md`).",
+            dir.join("render.py").display()
+        );
+        return;
+    }
+    let (w, h) = (cfg.width.to_string(), cfg.height.to_string());
+    let args = [
+        "render.py",
+        "llvm_ad_rgb",
+        "--integ",
+        "path2",
+        "--camera",
+        "moving",
+    ];
+    let more = ["--spp", "16", "--reps", "3", "--w", &w, "--h", &h];
+    match std::process::Command::new("python3")
+        .args(args.iter().chain(&more))
+        .current_dir(&dir)
+        .output()
+    {
+        Ok(o) if o.status.success() => {
+            let _ = writeln!(
+                md,
+                "`python3 {} {}` (in {}), after Shutter's figures above in the same run:\n\n```\n{}```",
+                args.join(" "),
+                more.join(" "),
+                dir.display(),
+                String::from_utf8_lossy(&o.stdout)
+            );
+        }
+        Ok(o) => {
+            let _ = writeln!(
+                md,
+                "Not measured: render.py failed: {}",
+                String::from_utf8_lossy(&o.stderr).trim()
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(md, "Not measured: python3 did not start: {e}");
+        }
+    }
 }
 
 /// Samples per pixel of the breakdown's frames.
