@@ -28,9 +28,10 @@ pub enum DeviceChoice {
 /// The rule of `--device auto`: the CPU reference where the adapter runs on the CPU
 /// (`adapter_on_cpu`, [`Gpu::runs_on_cpu`]: lavapipe, SwiftShader) and the
 /// scene is lit (area lights or a sun, i.e. shadow rays). `shutter bench`'s throughput
-/// section measures why: on lavapipe (2 cores, Mesa 22.3.6) the lit kernel ran at
-/// 0.76–0.89× the CPU reference on the peer scene and the lit box, while primary rays ran
-/// at 1.3–1.5× (`docs/bench/throughput.md`, "Where the lit kernel's time goes").
+/// section measures why. On lavapipe (2 cores, Mesa 22.3.6), in one run, the lit kernel
+/// ran at 0.77× the CPU reference on the lit box and 0.87× on the peer scene; primary
+/// rays ran at 1.10–1.52× (`docs/bench/throughput.md`, "Where the lit kernel's time
+/// goes").
 pub fn cpu_is_faster(adapter_on_cpu: bool, scene: &Scene) -> bool {
     adapter_on_cpu && scene.is_lit()
 }
