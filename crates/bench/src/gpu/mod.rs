@@ -93,7 +93,9 @@ impl GpuBench {
                 binding >> 20
             ));
         }
-        Ok(self.renderer.prepare(&self.gpu.device, scene))
+        self.renderer
+            .prepare(&self.gpu.device, scene)
+            .map_err(|e| e.to_string())
     }
 
     /// One warm-up frame, then `repeats` (at least one) timed frames.

@@ -7,6 +7,7 @@ use std::num::NonZeroU64;
 use obvhs::cwbvh::node::CwBvhNode;
 use wgpu::util::DeviceExt;
 
+use crate::error::RenderError;
 use crate::instance::GpuInstances;
 use crate::layout::{
     self, CameraEntry, CameraParams, ExactKey, FrameParams, PassParams, TraceHit, TraceRay,
@@ -154,8 +155,12 @@ impl SceneGroup {
 
     /// Upload a scene's buffers; also says whether its triangles span more than one
     /// binding (the `SPLIT_TRIANGLES` override).
-    pub fn upload(device: &wgpu::Device, scene: &Scene) -> (SceneGroup, bool) {
+    ///
+    /// # Errors
+    /// `RenderError::Gpu` when the triangles exceed the bindings ([`check_triangle_count`]).
+    pub fn upload(device: &wgpu::Device, scene: &Scene) -> Result<(SceneGroup, bool), RenderError> {
         let packed = GpuInstances::new(scene);
+        check_triangle_count(packed.triangles.len())?;
         let mut chunks = packed.triangles.chunks(TRIANGLE_CHUNK as usize);
         let triangles = std::array::from_fn(|_| {
             storage_buffer(device, "triangles", chunks.next().unwrap_or(&[]))
@@ -169,7 +174,7 @@ impl SceneGroup {
             instances: storage_buffer(device, "instances", &packed.records),
             instance_entries: storage_buffer(device, "instance entries", &packed.entries),
         };
-        (group, split)
+        Ok((group, split))
     }
 
     pub fn bind(&self, device: &wgpu::Device, layout: &wgpu::BindGroupLayout) -> wgpu::BindGroup {
@@ -191,6 +196,18 @@ impl SceneGroup {
             ],
         )
     }
+}
+
+/// Refuse more triangles than the triangle bindings hold (`TRIANGLE_BINDINGS` ×
+/// `TRIANGLE_CHUNK`): the rest would not be read.
+pub(crate) fn check_triangle_count(n: usize) -> Result<(), RenderError> {
+    let most = TRIANGLE_BINDINGS * TRIANGLE_CHUNK as usize;
+    if n > most {
+        return Err(RenderError::Gpu(format!(
+            "{n} triangles: the GPU path binds at most {most}; render on the CPU reference (--device cpu)"
+        )));
+    }
+    Ok(())
 }
 
 /// `@group(1)`: the frame (its constants, the camera parameters, table and keys).
@@ -384,3 +401,19 @@ pub(crate) const GROUPS: [(&str, u32, &[Binding]); 4] = [
     ("pass", PassGroup::GROUP, &PassGroup::BINDINGS),
     ("rays", RayGroup::GROUP, &RayGroup::BINDINGS),
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::check_triangle_count;
+
+    #[test]
+    fn the_triangle_bindings_hold_four_chunks() {
+        assert!(check_triangle_count(0).is_ok());
+        assert!(check_triangle_count(4 << 21).is_ok());
+        let e = check_triangle_count((4 << 21) + 1).unwrap_err().to_string();
+        assert!(
+            e.contains("8388609 triangles") && e.contains("--device cpu"),
+            "{e}"
+        );
+    }
+}

@@ -121,14 +121,22 @@ impl GpuRenderer {
     }
 
     /// Upload a scene's BVH nodes, triangles, materials and lights.
-    pub fn prepare(&self, device: &wgpu::Device, scene: &Scene) -> PreparedScene {
-        let (buffers, split_triangles) = SceneGroup::upload(device, scene);
-        PreparedScene {
+    ///
+    /// # Errors
+    /// `RenderError::Gpu` when the scene has more triangles than the triangle bindings
+    /// hold (`layout::TRIANGLE_BINDINGS` × `layout::TRIANGLE_CHUNK`).
+    pub fn prepare(
+        &self,
+        device: &wgpu::Device,
+        scene: &Scene,
+    ) -> Result<PreparedScene, RenderError> {
+        let (buffers, split_triangles) = SceneGroup::upload(device, scene)?;
+        Ok(PreparedScene {
             bind_group: buffers.bind(device, &self.layouts.scene),
             node_count: scene.bvh.nodes.len() as u32,
             split_triangles,
             _buffers: buffers,
-        }
+        })
     }
 
     /// Render a job: upload its scene, trace every pixel sample, read back the mean of
@@ -145,7 +153,7 @@ impl GpuRenderer {
         job: &RenderJob,
         progress: &mut dyn FnMut(u64, u64),
     ) -> Result<Image, RenderError> {
-        let prepared = self.prepare(device, job.scene());
+        let prepared = self.prepare(device, job.scene())?;
         self.render_prepared(device, queue, &prepared, job, progress)
     }
 }
