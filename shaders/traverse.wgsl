@@ -102,6 +102,28 @@ fn intersect_node(index: u32, ray: TraversalRay, tmax: f32) -> vec4<u32> {
     return vec4<u32>(hit_mask, q1.x, q1.y, q0.w >> 24u);
 }
 
+// Global triangle i, from its chunk's binding (common.wgsl TRIANGLE_CHUNK).
+fn triangle_at(i: u32) -> Triangle {
+    if SPLIT_TRIANGLES == 0u {
+        return triangles[i];
+    }
+    let j = i & (TRIANGLE_CHUNK - 1u);
+    switch i >> TRIANGLE_CHUNK_BITS {
+        case 0u: {
+            return triangles[j];
+        }
+        case 1u: {
+            return triangles_1[j];
+        }
+        case 2u: {
+            return triangles_2[j];
+        }
+        default: {
+            return triangles_3[j];
+        }
+    }
+}
+
 // Möller–Trumbore (1997); the distance if tmin < t < tmax, else NO_HIT_DISTANCE.
 // CPU twin: crates/render/src/cpu.rs intersect_triangle.
 fn intersect_triangle(tri: Triangle, ray: TraversalRay, tmax: f32) -> f32 {
@@ -130,9 +152,9 @@ fn intersect_triangle(tri: Triangle, ray: TraversalRay, tmax: f32) -> f32 {
 
 // Traverse for the closest hit (any_hit = false) or for any hit before tmax (any_hit = true).
 // The traversal stacks of a workgroup (≤ MAX_WORKGROUP_INVOCATIONS invocations), one
-// STACK_SIZE slice per invocation. On llvmpipe this is about 13% faster than a private
-// array (measured with the throughput example): private arrays with per-lane indices
-// become scattered scratch accesses.
+// STACK_SIZE slice per invocation. On llvmpipe this is faster than a private array
+// (PRIVATE_STACK = 1; `shutter bench`'s throughput breakdown measures both): private
+// arrays with per-lane indices become scattered scratch accesses.
 var<workgroup> wg_stack: array<vec2<u32>, WORKGROUP_STACK_ENTRIES>;
 // The invocation's slice: local_invocation_index, set by each entry point.
 var<private> lane: u32;
@@ -143,6 +165,7 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, tria
     // An empty scene is one all-zero node: no child is ever hit.
     var hit = Hit(tmax_in, MISS);
     let stack_base = lane * STACK_SIZE;
+    var private_stack: array<vec2<u32>, STACK_SIZE>;
     var stack_len = 0u;
     var current_group = vec2<u32>(0u, 0x80000000u);
     var primitive_group = vec2<u32>(0u, 0u);
@@ -152,7 +175,7 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, tria
             let local = firstLeadingBit(primitive_group.y);
             primitive_group.y &= ~(1u << local);
             let id = primitive_group.x + local;
-            let t = intersect_triangle(triangles[triangle_base + id], ray, hit.t);
+            let t = intersect_triangle(triangle_at(triangle_base + id), ray, hit.t);
             if t < hit.t {
                 hit.t = t;
                 hit.primitive = id;
@@ -172,7 +195,11 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, tria
             // (obvhs trees are shallower than STACK_SIZE; the guard keeps a malformed one
             // from writing into the next invocation's stack.)
             if (current_group.y & 0xff000000u) != 0u && stack_len < STACK_SIZE {
-                wg_stack[stack_base + stack_len] = current_group;
+                if PRIVATE_STACK != 0u {
+                    private_stack[stack_len] = current_group;
+                } else {
+                    wg_stack[stack_base + stack_len] = current_group;
+                }
                 stack_len += 1u;
             }
             let slot_index = (child_index_offset - 24u) ^ (ray.oct_inv4 & 0xffu);
@@ -191,7 +218,11 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, tria
                 break;
             }
             stack_len -= 1u;
-            current_group = wg_stack[stack_base + stack_len];
+            if PRIVATE_STACK != 0u {
+                current_group = private_stack[stack_len];
+            } else {
+                current_group = wg_stack[stack_base + stack_len];
+            }
         }
     }
     return hit;
@@ -305,12 +336,12 @@ fn surface_at(primitive: u32, time: f32) -> Surface {
             }
         }
         let inst = instances[k];
-        let tri = triangles[inst.triangle_base + primitive - inst.slot_base];
+        let tri = triangle_at(inst.triangle_base + primitive - inst.slot_base);
         let m = instance_at(inst, time).world_from_object;
         let e1 = (m * vec4<f32>(tri.e1, 0.0)).xyz;
         let e2 = (m * vec4<f32>(tri.e2, 0.0)).xyz;
         return Surface(inst.material, cross(e1, e2));
     }
-    let tri = triangles[primitive];
+    let tri = triangle_at(primitive);
     return Surface(tri.material, cross(tri.e1, tri.e2));
 }

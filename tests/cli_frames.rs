@@ -70,7 +70,16 @@ fn a_range_writes_every_frame_and_a_frame_alone_is_the_same_frame() {
     let d = scratch("range");
     let sc = scene(&d, "");
     let pattern = d.join("shot_####.png");
-    let o = run(&["render", s(&sc), "--frames", "1-3", "-o", s(&pattern)]);
+    let o = run(&[
+        "render",
+        "--device",
+        "gpu",
+        s(&sc),
+        "--frames",
+        "1-3",
+        "-o",
+        s(&pattern),
+    ]);
     ok(&o);
     let err = stderr(&o);
     for f in 1..=3 {
@@ -85,6 +94,8 @@ fn a_range_writes_every_frame_and_a_frame_alone_is_the_same_frame() {
     std::fs::create_dir(&alone).unwrap();
     let o = run(&[
         "render",
+        "--device",
+        "gpu",
         s(&sc),
         "--frames",
         "2",
@@ -101,6 +112,8 @@ fn a_range_writes_every_frame_and_a_frame_alone_is_the_same_frame() {
     // Steps: 1-5x2 is frames 1, 3, 5, and frame 3 is the frame 3 above.
     let o = run(&[
         "render",
+        "--device",
+        "gpu",
         s(&sc),
         "--frames",
         "1-5x2",
@@ -143,6 +156,8 @@ fn a_frame_is_the_plain_render_of_its_shutter_and_seed() {
     let by_number = scene(&d, "fps = 24");
     let o = run(&[
         "render",
+        "--device",
+        "gpu",
         s(&by_number),
         "--frames",
         "12",
@@ -158,7 +173,14 @@ fn a_frame_is_the_plain_render_of_its_shutter_and_seed() {
     assert_ne!(text, seeded);
     std::fs::write(&plain, seeded).unwrap();
     let out = plain_dir.join("p.exr");
-    ok(&run(&["render", s(&plain), "-o", s(&out)]));
+    ok(&run(&[
+        "render",
+        "--device",
+        "gpu",
+        s(&plain),
+        "-o",
+        s(&out),
+    ]));
     assert_eq!(bytes(&out), bytes(&d.join("n_12.exr")));
 }
 
@@ -168,7 +190,11 @@ fn seed_changes_the_picture() {
     let sc = scene(&d, "");
     let render = |extra: &[&str], name: &str| {
         let out = d.join(name);
-        let args = [&["render", s(&sc), "-o", s(&out)][..], extra].concat();
+        let args = [
+            &["render", "--device", "gpu", s(&sc), "-o", s(&out)][..],
+            extra,
+        ]
+        .concat();
         ok(&run(&args));
         pixels(&out)
     };
@@ -187,7 +213,16 @@ fn existing_frames_are_left_alone_unless_overwrite() {
     let sc = scene(&d, "");
     let pattern = d.join("f_#.png");
     std::fs::write(d.join("f_2.png"), b"kept").unwrap();
-    let o = run(&["render", s(&sc), "--frames", "1-3", "-o", s(&pattern)]);
+    let o = run(&[
+        "render",
+        "--device",
+        "gpu",
+        s(&sc),
+        "--frames",
+        "1-3",
+        "-o",
+        s(&pattern),
+    ]);
     ok(&o);
     let err = stderr(&o);
     assert!(
@@ -202,6 +237,8 @@ fn existing_frames_are_left_alone_unless_overwrite() {
     let first = bytes(&d.join("f_1.png"));
     let o = run(&[
         "render",
+        "--device",
+        "gpu",
         s(&sc),
         "--frames",
         "1-3",
@@ -214,7 +251,15 @@ fn existing_frames_are_left_alone_unless_overwrite() {
     assert_eq!(bytes(&d.join("f_1.png")), first);
     assert_eq!(pixels(&d.join("f_2.png")).len(), 24 * 16 * 3);
     // --overwrite means nothing without --frames: refused.
-    let o = run(&["render", s(&sc), "-o", s(&d.join("x.png")), "--overwrite"]);
+    let o = run(&[
+        "render",
+        "--device",
+        "gpu",
+        s(&sc),
+        "-o",
+        s(&d.join("x.png")),
+        "--overwrite",
+    ]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(!d.join("x.png").exists());
 }
@@ -238,7 +283,16 @@ fn bad_ranges_and_names_are_refused_before_any_work() {
         (&fixed_scene, "1-3", out("f_#.png"), "camera.shutter"),
     ];
     for (scene, frames, name, needle) in cases {
-        let o = run(&["render", s(scene), "--frames", frames, "-o", s(&name)]);
+        let o = run(&[
+            "render",
+            "--device",
+            "gpu",
+            s(scene),
+            "--frames",
+            frames,
+            "-o",
+            s(&name),
+        ]);
         let err = stderr(&o);
         assert_eq!(
             o.status.code(),
@@ -261,6 +315,8 @@ fn a_failing_frame_stops_with_its_number_and_keeps_the_frames_before() {
     std::fs::write(d.join("f_2.png").join("x"), b"x").unwrap();
     let o = run(&[
         "render",
+        "--device",
+        "gpu",
         s(&sc),
         "--frames",
         "1-3",

@@ -8,7 +8,7 @@ use gpu_common::*;
 use shutter_core::scene::TableSize;
 use shutter_core::{Lookup, Scheme};
 use shutter_render::layout::{TraceRay, MISS};
-use shutter_render::{FrameCamera, Lighting, Material, Scene};
+use shutter_render::{FrameCamera, GpuRenderer, KernelOptions, Lighting, Material, Scene};
 
 /// GPU and CPU agree on the primitive of ≥ 99.9% of primary rays, and per pixel
 /// (|Δ| ≤ 2e-3 + 1% for all but 0.5% of the pixels, set on lavapipe: the rest are
@@ -65,6 +65,95 @@ fn renders_are_deterministic() {
     assert!(a.rgb == b.rgb && a.depth == b.depth && a.primitive == b.primitive);
 }
 
+/// Looping over samples inside the kernel sums the same f32 samples in the same order as
+/// one dispatch a sample: the image is bit-identical whatever the pass length, and with
+/// the traversal stack in private memory.
+#[test]
+fn passes_of_any_length_render_the_same_image() {
+    let desc = camera_desc(
+        Scheme::TrsSlerp,
+        shift_keys(),
+        Lookup::Linear,
+        TableSize::Fixed(16),
+    );
+    let camera = FrameCamera::new(&desc, 40, 24).unwrap();
+    let scene = lit_scene(
+        &cuboid(DVec3::splat(-0.5), DVec3::splat(0.5)),
+        camera.origin(),
+    );
+    let s = settings(40, 24, 5);
+    let whole = render_gpu(&scene, &camera, &s);
+    let (g, _) = gpu();
+    for (per_dispatch, private_stack) in [(1, false), (2, false), (3, true)] {
+        let r = GpuRenderer::new(&g.device)
+            .unwrap()
+            .with_options(KernelOptions {
+                samples_per_dispatch: per_dispatch,
+                private_stack,
+                ..KernelOptions::default()
+            });
+        let img = r
+            .render(
+                &g.device,
+                &g.queue,
+                &job(&scene, &camera, &s),
+                &mut |_, _| {},
+            )
+            .unwrap();
+        assert!(
+            img.rgb == whole.rgb && img.depth == whole.depth && img.primitive == whole.primitive,
+            "{per_dispatch} samples a dispatch, private stack {private_stack}"
+        );
+    }
+}
+
+/// Issue 13: a mesh past one storage binding (3.0M triangles, 137 MiB of 48-byte
+/// triangles against lavapipe's 128 MiB binding limit) renders, its triangles read from
+/// two bindings (the second holds 30% of the plane, in the tree's spatial leaf order), and
+/// agrees with the CPU reference on the primitive of ≥ 99.9% of primary rays.
+#[test]
+fn a_mesh_past_one_binding_renders() {
+    let n = 1225; // n² cells, two triangles each: 3,001,250 triangles.
+    let (lo, step) = (-1.5, 3.0 / f64::from(n));
+    let mut tris = Vec::with_capacity(2 * (n * n) as usize);
+    for j in 0..n {
+        for i in 0..n {
+            let p = |a: u32, b: u32| {
+                DVec3::new(lo + f64::from(a) * step, lo + f64::from(b) * step, 0.0)
+            };
+            tris.push([p(i, j), p(i + 1, j), p(i + 1, j + 1)]);
+            tris.push([p(i, j), p(i + 1, j + 1), p(i, j + 1)]);
+        }
+    }
+    assert!(tris.len() > 1 << 21);
+    let eye = DVec3::new(0.2, 0.1, 3.0);
+    let keys = vec![
+        key(0.0, eye, DVec3::ZERO, DVec3::Y, 40.0),
+        key(1.0, eye, DVec3::ZERO, DVec3::Y, 40.0),
+    ];
+    let desc = camera_desc(Scheme::TrsSlerp, keys, Lookup::Nearest, TableSize::Fixed(1));
+    let camera = FrameCamera::new(&desc, 48, 32).unwrap();
+    let scene = Scene::from_triangles(
+        &tris,
+        &vec![0; tris.len()],
+        &white(),
+        &Lighting::default(),
+        camera.origin(),
+    )
+    .unwrap();
+    let s = settings(48, 32, 1);
+    let gpu = render_gpu(&scene, &camera, &s);
+    let cpu = render_cpu(&scene, &camera, &s);
+    let hits = gpu.primitive.iter().filter(|&&p| p != MISS).count();
+    assert!(hits > 48 * 32 / 2, "{hits} hits");
+    let same = same_primitive_fraction(&gpu, &cpu);
+    assert!(
+        same >= 0.999,
+        "{:.4}% of primary rays hit the same primitive",
+        100.0 * same
+    );
+}
+
 fn white() -> Vec<Material> {
     vec![Material {
         albedo: DVec3::splat(0.8),
@@ -88,7 +177,7 @@ fn axis_aligned_rays() {
     )
     .unwrap();
     let (g, r) = gpu();
-    let prepared = r.prepare(&g.device, &scene);
+    let prepared = r.prepare(&g.device, &scene).unwrap();
     let mut rays = Vec::new();
     let mut expect = Vec::new();
     for axis in 0..3 {

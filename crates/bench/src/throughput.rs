@@ -6,7 +6,9 @@
 //! 2. Primary-ray throughput on the dragon, GPU and CPU reference.
 //! 3. Samples per second with direct lighting from one area light, a box of walls
 //!    around the dragon.
-//! 4. The camera lookup's cost: nearest, linear and exact against a static camera, as
+//! 4. Where the lit kernel's time goes (`breakdown.rs`), on the lit box and on the peer
+//!    scene of `../shared/peers/` when it is there.
+//! 5. The camera lookup's cost: nearest, linear and exact against a static camera, as
 //!    a share of frame time.
 //!
 //! Every time is the best of several runs (the machine is shared); GPU and CPU, and
@@ -472,7 +474,112 @@ pub fn run(g: &GpuBench, assets: &Path, cfg: &ThroughputConfig, md: &mut String)
     setup.primary(md, &scene)?;
     let box_scene = setup.box_scene()?;
     setup.direct(md, &box_scene)?;
+    let lit = cfg.settings(BREAKDOWN_SPP);
+    let title = format!("lit box around {}", setup.mesh_name);
+    crate::breakdown::write(
+        g,
+        md,
+        &title,
+        &box_scene,
+        &setup.still,
+        &lit,
+        cfg.shade_rounds,
+    )?;
+    peer_breakdown(g, assets, cfg, md)?;
+    mitsuba(assets, cfg, md);
     setup.lookup(md, &box_scene, &scene)
+}
+
+/// Mitsuba 3 on the peer scene (issue 13, goal 2): `../shared/peers/mitsuba/render.py`
+/// (`llvm_ad_rgb`, `path2`, the moving sensor) at the section's frame size, its own
+/// printout quoted, when Python can import mitsuba; otherwise a notice, never a figure.
+fn mitsuba(assets: &Path, cfg: &ThroughputConfig, md: &mut String) {
+    let dir = assets.join("../../shared/peers/mitsuba");
+    let _ = writeln!(md, "\n## Mitsuba 3 on the peer scene\n");
+    let importable = std::process::Command::new("python3")
+        .args(["-c", "import mitsuba"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !dir.join("render.py").exists() || !importable {
+        let _ = writeln!(
+            md,
+            "Not measured: Mitsuba 3 is not importable by `python3` here, or {} is absent (install: `pip install mitsuba==3.9.1 drjit==1.5.0` and Debian's `libllvm19`, see `../shared/peers/README.md`).",
+            dir.join("render.py").display()
+        );
+        return;
+    }
+    let (w, h) = (cfg.width.to_string(), cfg.height.to_string());
+    let args = [
+        "render.py",
+        "llvm_ad_rgb",
+        "--integ",
+        "path2",
+        "--camera",
+        "moving",
+    ];
+    let more = ["--spp", "16", "--reps", "3", "--w", &w, "--h", &h];
+    match std::process::Command::new("python3")
+        .args(args.iter().chain(&more))
+        .current_dir(&dir)
+        .output()
+    {
+        Ok(o) if o.status.success() => {
+            let _ = writeln!(
+                md,
+                "`python3 {} {}` (in {}), after Shutter's figures above in the same run:\n\n```\n{}```",
+                args.join(" "),
+                more.join(" "),
+                dir.display(),
+                String::from_utf8_lossy(&o.stdout)
+            );
+        }
+        Ok(o) => {
+            let _ = writeln!(
+                md,
+                "Not measured: render.py failed: {}",
+                String::from_utf8_lossy(&o.stderr).trim()
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(md, "Not measured: python3 did not start: {e}");
+        }
+    }
+}
+
+/// Samples per pixel of the breakdown's frames.
+const BREAKDOWN_SPP: u32 = 4;
+
+/// The breakdown on the peer scene (`../shared/peers/peer.toml` beside the repository,
+/// issue 13) at the section's frame size, or a line saying it is absent.
+///
+/// # Errors
+/// When the scene is present but does not load, or a render fails.
+fn peer_breakdown(
+    g: &GpuBench,
+    assets: &Path,
+    cfg: &ThroughputConfig,
+    md: &mut String,
+) -> Result<()> {
+    let file = assets.join("../../shared/peers/peer.toml");
+    if !file.exists() {
+        let _ = writeln!(
+            md,
+            "\n## Where the lit kernel's time goes: the peer scene\n\nNot measured: {} is absent.",
+            file.display()
+        );
+        return Ok(());
+    }
+    let desc = shutter_core::scene::load_scene(&file)
+        .with_context(|| format!("loading {}", file.display()))?;
+    let scene = Scene::load(&desc)?;
+    let camera = FrameCamera::new(&desc.camera, cfg.width, cfg.height)?;
+    let title =
+        "the peer scene (../shared/peers/peer.toml, 165k triangles, one area light, moving camera)";
+    let settings = ImageSettings {
+        seed: desc.image.seed,
+        ..cfg.settings(BREAKDOWN_SPP)
+    };
+    crate::breakdown::write(g, md, title, &scene, &camera, &settings, cfg.shade_rounds)
 }
 
 /// Write `throughput.md` into `dir`: the title, the command and start time, then the

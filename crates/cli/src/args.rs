@@ -9,6 +9,7 @@ use shutter_core::scene::{TableSize, MAX_IMAGE_SIDE};
 use shutter_core::table::TABLE_FIXED_MAX;
 use shutter_core::{Lookup, Scheme};
 
+use crate::device::DeviceChoice;
 use crate::frames::{parse_frames, FrameRange};
 
 /// Shutter: camera motion blur done right, fast, and measured.
@@ -138,9 +139,24 @@ pub struct Overrides {
     /// mixed from it and the frame (see the README).
     #[arg(long)]
     pub seed: Option<u32>,
-    /// Use the CPU reference tracer instead of the GPU.
-    #[arg(long)]
+    /// Where to render: `auto` takes the GPU unless the CPU reference is faster here (no
+    /// adapter, or a CPU-emulated one such as lavapipe with a lit scene).
+    #[arg(long, value_enum, default_value_t = DeviceChoice::Auto)]
+    pub device: DeviceChoice,
+    /// Use the CPU reference tracer instead of the GPU (the same as `--device cpu`).
+    #[arg(long, conflicts_with = "device")]
     pub cpu: bool,
+}
+
+impl Overrides {
+    /// The device asked for, `--cpu` included.
+    pub fn device(&self) -> DeviceChoice {
+        if self.cpu {
+            DeviceChoice::Cpu
+        } else {
+            self.device
+        }
+    }
 }
 
 /// `shutter render`.

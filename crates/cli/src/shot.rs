@@ -42,7 +42,7 @@ pub fn render(a: &RenderArgs, range: FrameRange) -> Result<()> {
         .collect();
     let start = Instant::now();
     if !todo.is_empty() {
-        let device = Device::open(a.overrides.cpu)?;
+        let device = Device::open(a.overrides.device(), desc.is_lit())?;
         render_all(&desc, &todo, range, &device)?;
     }
     eprintln!(

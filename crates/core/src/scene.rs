@@ -228,6 +228,15 @@ pub struct SceneDesc {
     pub film: Option<FilmClock>,
 }
 
+impl SceneDesc {
+    /// True when the scene traces shadow rays: it has an area light or a sun (emissive
+    /// meshes are seen, not sampled).
+    #[must_use]
+    pub fn is_lit(&self) -> bool {
+        !self.area_lights.is_empty() || self.sun.is_some()
+    }
+}
+
 mod camera;
 mod check;
 mod error;

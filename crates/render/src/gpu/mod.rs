@@ -12,7 +12,9 @@ mod tiles;
 mod trace;
 
 pub use device::{no_adapter_error, Gpu, DRIVER_HINT};
-pub use pipelines::{PipelineKey, SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y};
+pub use pipelines::{
+    PipelineKey, Profile, SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y,
+};
 pub use tiles::{Tile, TilePlan, MAX_TILE_PIXELS, SAMPLES_PER_SUBMIT};
 
 use bindings::{FrameGroup, PassGroup, RayGroup, SceneGroup};
@@ -28,6 +30,8 @@ use crate::scene::Scene;
 pub struct PreparedScene {
     bind_group: wgpu::BindGroup,
     node_count: u32,
+    /// The triangles span more than one binding (`SPLIT_TRIANGLES`).
+    split_triangles: bool,
     _buffers: SceneGroup,
 }
 
@@ -45,6 +49,33 @@ pub struct GpuRenderer {
     pipelines: Pipelines,
     /// Bytes between two `PassParams` in the pass table (the uniform offset alignment).
     pass_stride: u64,
+    /// How frames are dispatched and which parts of the kernel run.
+    options: KernelOptions,
+}
+
+/// How [`GpuRenderer`] runs a frame's kernel: the defaults render; the benchmark changes
+/// them to measure where the time goes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct KernelOptions {
+    /// Most samples one dispatch traces per pixel (a loop in the kernel, summed in a
+    /// register); `u32::MAX` (the default): every sample of a submission in one dispatch.
+    /// 1 is one dispatch per sample. The image is the same for every value.
+    pub samples_per_dispatch: u32,
+    /// Parts of the kernel switched off ([`Profile::Full`]: none).
+    pub profile: Profile,
+    /// The traversal stack in a private array instead of workgroup memory (false, the
+    /// default, is faster on lavapipe; the image is the same).
+    pub private_stack: bool,
+}
+
+impl Default for KernelOptions {
+    fn default() -> KernelOptions {
+        KernelOptions {
+            samples_per_dispatch: u32::MAX,
+            profile: Profile::Full,
+            private_stack: false,
+        }
+    }
 }
 
 impl GpuRenderer {
@@ -69,17 +100,43 @@ impl GpuRenderer {
             layouts,
             pipelines,
             pass_stride,
+            options: KernelOptions::default(),
         })
     }
 
+    /// The renderer with `options` for its later frames.
+    pub fn with_options(mut self, options: KernelOptions) -> GpuRenderer {
+        self.options = options;
+        self
+    }
+
+    /// Set the options of later frames.
+    pub fn set_options(&mut self, options: KernelOptions) {
+        self.options = options;
+    }
+
+    /// The options frames run with.
+    pub fn options(&self) -> KernelOptions {
+        self.options
+    }
+
     /// Upload a scene's BVH nodes, triangles, materials and lights.
-    pub fn prepare(&self, device: &wgpu::Device, scene: &Scene) -> PreparedScene {
-        let buffers = SceneGroup::upload(device, scene);
-        PreparedScene {
+    ///
+    /// # Errors
+    /// `RenderError::Gpu` when the scene has more triangles than the triangle bindings
+    /// hold (`layout::TRIANGLE_BINDINGS` × `layout::TRIANGLE_CHUNK`).
+    pub fn prepare(
+        &self,
+        device: &wgpu::Device,
+        scene: &Scene,
+    ) -> Result<PreparedScene, RenderError> {
+        let (buffers, split_triangles) = SceneGroup::upload(device, scene)?;
+        Ok(PreparedScene {
             bind_group: buffers.bind(device, &self.layouts.scene),
             node_count: scene.bvh.nodes.len() as u32,
+            split_triangles,
             _buffers: buffers,
-        }
+        })
     }
 
     /// Render a job: upload its scene, trace every pixel sample, read back the mean of
@@ -96,7 +153,7 @@ impl GpuRenderer {
         job: &RenderJob,
         progress: &mut dyn FnMut(u64, u64),
     ) -> Result<Image, RenderError> {
-        let prepared = self.prepare(device, job.scene());
+        let prepared = self.prepare(device, job.scene())?;
         self.render_prepared(device, queue, &prepared, job, progress)
     }
 }
