@@ -8,7 +8,7 @@ use glam::DVec3;
 use shutter_core::scene::{parse_scene, SceneDesc};
 use shutter_render::sampling::{sample_1d, sample_2d, DIM_PIXEL, DIM_TIME};
 use shutter_render::twin::CameraTwin;
-use shutter_render::{load_obj_triangles, FrameCamera, Image, Scene};
+use shutter_render::{mesh_triangles, FrameCamera, Image, Scene};
 
 pub fn meshes() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/meshes")
@@ -154,7 +154,7 @@ pub fn oracle(
     let objects: Vec<_> = desc
         .meshes
         .iter()
-        .map(|m| load_obj_triangles(&m.path).unwrap())
+        .map(|m| mesh_triangles(&m.source).unwrap().into_owned())
         .collect();
     let (open, close) = (desc.camera.shutter.open, desc.camera.shutter.close);
     let (mut same, mut same_at_open, mut moving_hits) = (0usize, 0usize, 0usize);

@@ -3,6 +3,7 @@
 //! consumes.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use glam::{DMat4, DVec3};
 
@@ -167,11 +168,52 @@ pub enum FrameTable {
     Exact,
 }
 
-/// One triangle mesh from an OBJ file.
+/// Where a mesh's object-space triangles come from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MeshSource {
+    /// An OBJ file, resolved against the scene file's folder (read by the renderer).
+    Obj(PathBuf),
+    /// Triangles already read (from a glTF file's mesh), in object space.
+    Triangles {
+        /// What messages call the mesh: the file and the glTF object, e.g.
+        /// `shot.glb: meshes[0]`.
+        name: PathBuf,
+        /// The triangles, shared by every node that instances the mesh.
+        triangles: Arc<[[glam::DVec3; 3]]>,
+    },
+}
+
+impl MeshSource {
+    /// The name messages give the mesh: the OBJ path, or the glTF file and mesh.
+    #[must_use]
+    pub fn name(&self) -> &std::path::Path {
+        match self {
+            MeshSource::Obj(path) => path,
+            MeshSource::Triangles { name, .. } => name,
+        }
+    }
+
+    /// Whether two sources are the same data, so that moving instances may share one
+    /// object-space tree: the same OBJ path, or the same in-memory triangles (one
+    /// allocation, compared by pointer).
+    #[must_use]
+    pub fn same_data(&self, other: &MeshSource) -> bool {
+        match (self, other) {
+            (MeshSource::Obj(a), MeshSource::Obj(b)) => a == b,
+            (
+                MeshSource::Triangles { triangles: a, .. },
+                MeshSource::Triangles { triangles: b, .. },
+            ) => Arc::ptr_eq(a, b),
+            _ => false,
+        }
+    }
+}
+
+/// One triangle mesh: its triangles' source, transform, motion and material.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MeshDesc {
-    /// OBJ path, resolved against the scene file's folder.
-    pub path: PathBuf,
+    /// Where the triangles come from.
+    pub source: MeshSource,
     /// Object-to-world transform (of a moving mesh: its first key's).
     pub world_from_object: DMat4,
     /// The path of a moving mesh (`[[mesh.keys]]`, two or more keys), on the camera's

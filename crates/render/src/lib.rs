@@ -40,6 +40,8 @@ pub use image::{rmse, srgb8, Image};
 pub use job::RenderJob;
 pub use layout::RenderMode;
 pub use output::{write_atomic, write_image};
-pub use scene::{bvh_depth, default_build_params, load_obj_triangles, Lighting, Material, Scene};
+pub use scene::{
+    bvh_depth, default_build_params, load_obj_triangles, mesh_triangles, Lighting, Material, Scene,
+};
 pub use shutter_core;
 pub use shutter_core::scene::ImageSettings;

@@ -1,13 +1,14 @@
 //! The scene as the tracers see it: render-space triangles in BVH leaf order, materials,
 //! lights, sky, and one obvhs CWBVH over the triangles.
 
+use std::borrow::Cow;
 use std::path::Path;
 use std::time::Duration;
 
 use glam::{DVec3, Vec3A};
 use obvhs::cwbvh::CwBvh;
 use obvhs::BvhBuildParams;
-use shutter_core::scene::{self, SceneDesc, Sun};
+use shutter_core::scene::{self, MeshSource, SceneDesc, Sun};
 use shutter_core::Aabb;
 
 use crate::error::RenderError;
@@ -90,7 +91,7 @@ impl Scene {
         let mut moving = Vec::new();
         let mut input = 0u32;
         for (mi, mesh) in desc.meshes.iter().enumerate() {
-            let tris = load_obj_triangles(&mesh.path)?;
+            let tris = mesh_triangles(&mesh.source)?;
             materials.push(Material {
                 albedo: mesh.albedo,
                 emission: mesh.emission,
@@ -101,7 +102,7 @@ impl Scene {
                 moving.push((mi, motion, tris, first));
                 continue;
             }
-            for [a, b, c] in tris {
+            for &[a, b, c] in tris.iter() {
                 let m = &mesh.world_from_object;
                 let w = [
                     m.transform_point3(a),
@@ -110,7 +111,7 @@ impl Scene {
                 ];
                 if w.iter().any(|p| !p.is_finite()) {
                     return Err(RenderError::Mesh {
-                        path: mesh.path.clone(),
+                        path: mesh.source.name().to_path_buf(),
                         line: None,
                         message: "a vertex is not finite after world_from_object".into(),
                     });
@@ -159,7 +160,7 @@ impl Scene {
         let shared = desc.meshes[..mi]
             .iter()
             .filter(|m| m.motion.as_ref().is_some_and(|p| !p.is_static()))
-            .position(|m| m.path == mesh.path);
+            .position(|m| m.source.same_data(&mesh.source));
         let blas = match shared {
             Some(k) => self.instances[k].blas,
             None => {
@@ -183,7 +184,7 @@ impl Scene {
         let slot_base = self.original.len() as u32;
         let instance = Instance::new(blas, slot_base, mi as u32, &table, &object, self.origin)
             .ok_or_else(|| RenderError::Mesh {
-                path: mesh.path.clone(),
+                path: mesh.source.name().to_path_buf(),
                 line: None,
                 message: "a moving mesh cannot use lookup `exact`: object matrices are looked up in tables; use lookup `nearest` or `linear`".into(),
             })?;
@@ -406,6 +407,26 @@ pub(crate) fn check_bvh_depth(bvh: &CwBvh) -> Result<(), RenderError> {
         });
     }
     Ok(())
+}
+
+/// The object-space triangles of a mesh source: an OBJ file read by
+/// [`load_obj_triangles`], or the in-memory triangles borrowed as they are.
+///
+/// # Errors
+/// As [`load_obj_triangles`] for an OBJ source; `RenderError::Mesh` naming the mesh
+/// when in-memory triangles are empty.
+pub fn mesh_triangles(source: &MeshSource) -> Result<Cow<'_, [[DVec3; 3]]>, RenderError> {
+    match source {
+        MeshSource::Obj(path) => Ok(Cow::Owned(load_obj_triangles(path)?)),
+        MeshSource::Triangles { name, triangles } if triangles.is_empty() => {
+            Err(RenderError::Mesh {
+                path: name.clone(),
+                line: None,
+                message: "no triangles".into(),
+            })
+        }
+        MeshSource::Triangles { triangles, .. } => Ok(Cow::Borrowed(triangles)),
+    }
 }
 
 /// Triangles of an OBJ file in object space (tobj, triangulated).

@@ -150,7 +150,7 @@ radiance = [0.1, 0.2, 0.3]
         // Rows in the file are rows of the matrix: the translation is the last column.
         let m = s.camera.path.key_matrices()[1];
         assert_eq!(m.w_axis.truncate(), DVec3::new(5.0, 1.0, 8.0));
-        assert_eq!(s.meshes[0].path, Path::new("s/../meshes/bunny.obj"));
+        assert_eq!(s.meshes[0].source.name(), Path::new("s/../meshes/bunny.obj"));
         let p = s.meshes[0]
             .world_from_object
             .transform_point3(DVec3::new(1.0, 1.0, 1.0));

@@ -11,7 +11,7 @@ use toml::Spanned;
 use super::check::{colour, is_singular, matrix_rows, vec3};
 use super::error::Located;
 use super::raw::{RawMesh, RawMeshKey, RawRotate, RawScale};
-use super::MeshDesc;
+use super::{MeshDesc, MeshSource};
 use crate::error::PathError;
 use crate::scheme::Scheme;
 use crate::transform_path::{TransformKey, TransformPath};
@@ -219,7 +219,7 @@ pub(super) fn mesh(index: usize, raw: &Spanned<RawMesh>, dir: &Path) -> Result<M
         }
     };
     Ok(MeshDesc {
-        path,
+        source: MeshSource::Obj(path),
         world_from_object,
         motion,
         albedo,
