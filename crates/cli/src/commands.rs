@@ -4,7 +4,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use shutter_core::scene::{load_camera, load_scene, SceneDesc};
+use shutter_core::scene::{load_camera, load_scene_with_warnings, SceneDesc};
 use shutter_core::{CameraPath, Lookup, Scheme};
 use shutter_render::{write_image, FrameCamera, Gpu, RenderJob, Scene};
 
@@ -105,8 +105,14 @@ fn describe_table(camera: &FrameCamera, lookup: Lookup) -> String {
     }
 }
 
+/// Read a scene (a scene file, or a `.gltf`/`.glb` shot), printing on stderr what it
+/// read but ignored (`warning: …`, one line each).
 fn load(scene: &Path) -> Result<SceneDesc> {
-    load_scene(scene).map_err(bad)
+    let (desc, warnings) = load_scene_with_warnings(scene).map_err(bad)?;
+    for w in warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(desc)
 }
 
 fn render(a: RenderArgs) -> Result<()> {

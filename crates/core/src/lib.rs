@@ -45,6 +45,7 @@ pub mod decompose;
 pub mod dual_quat;
 pub mod error;
 pub mod film;
+pub mod gltf;
 pub mod linalg;
 pub mod lookat;
 pub mod matrix_exp;

@@ -272,7 +272,10 @@ mod file;
 mod mesh;
 mod object_table;
 mod raw;
+mod shot;
 mod world;
 pub use file::{
-    load_camera, load_scene, parse_camera, parse_scene, SceneError, MAX_IMAGE_SIDE, MAX_SPP,
+    load_camera, load_scene, load_scene_with_warnings, parse_camera, parse_scene,
+    parse_scene_with_warnings, SceneError, MAX_IMAGE_SIDE, MAX_SPP,
 };
+pub use shot::GLTF_DEFAULT_FPS;

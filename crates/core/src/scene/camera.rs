@@ -147,7 +147,7 @@ fn table_size(raw: Option<&Spanned<RawTable>>) -> Result<TableSize, Located> {
 }
 
 /// `camera.keys`: at least one key, times strictly increasing.
-fn keys(raw: &Spanned<Vec<Spanned<RawKey>>>) -> Result<Vec<Key>, Located> {
+pub(super) fn keys(raw: &Spanned<Vec<Spanned<RawKey>>>) -> Result<Vec<Key>, Located> {
     let raw_keys = raw.get_ref();
     if raw_keys.is_empty() {
         return Err(Located::new(
@@ -194,7 +194,7 @@ fn shutter_interval(raw: Option<&Spanned<Vec<f64>>>, keys: &[Key]) -> Result<(f6
 /// `camera.shutter_position` (`centre` when absent) and `camera.frame` (the first key's
 /// time in frames, t₀·fps, when absent)), as [`FilmShutter::interval`] derives it; `None`
 /// without `fps`. The film fields without `fps`, or `fps` with `shutter`, are errors.
-fn film_interval(c: &RawCamera, keys: &[Key]) -> Result<Option<(f64, f64)>, Located> {
+fn film_interval<K>(c: &RawCamera<K>, keys: &[Key]) -> Result<Option<(f64, f64)>, Located> {
     let Some(fps) = &c.fps else {
         let stray = [
             ("shutter_angle", c.shutter_angle.as_ref().map(|x| x.span())),
@@ -275,7 +275,16 @@ fn rolling(raw: Option<&Spanned<RawRolling>>) -> Result<RollingShutter, Located>
 /// The `[camera]` table, checked in the order of its fields' meaning: scheme, lookup,
 /// warp, budget, table size, keys, shutter, then the path the scheme builds.
 pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
-    let c = raw.get_ref();
+    camera_with_keys(raw.get_ref(), raw.span(), || keys(&raw.get_ref().keys))
+}
+
+/// A `[camera]` table whose keys come from `keys` (the table's own, or a glTF camera's),
+/// checked as [`camera`] does; `span` locates errors of the path.
+pub(super) fn camera_with_keys<K>(
+    c: &RawCamera<K>,
+    span: std::ops::Range<usize>,
+    keys: impl FnOnce() -> Result<Vec<Key>, Located>,
+) -> Result<CameraDesc, Located> {
     let scheme = match &c.scheme {
         None => Scheme::TrsSlerp,
         Some(s) => s
@@ -294,13 +303,13 @@ pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<CameraDesc, Located> {
     let max_error_px = max_error_px(c.max_error_px.as_ref())?;
     let table = table_size(c.table.as_ref())?;
     let rolling = rolling(c.rolling_shutter.as_ref())?;
-    let keys = keys(&c.keys)?;
+    let keys = keys()?;
     let (open, close) = match film_interval(c, &keys)? {
         Some(interval) => interval,
         None => shutter_interval(c.shutter.as_ref(), &keys)?,
     };
     let path = CameraPath::new(scheme, keys)
-        .map_err(|e| Located::new(raw.span(), format!("camera path ({scheme}): {e}")))?;
+        .map_err(|e| Located::new(span, format!("camera path ({scheme}): {e}")))?;
     Ok(CameraDesc {
         path,
         shutter: Shutter { open, close, warp },

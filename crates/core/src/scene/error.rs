@@ -16,6 +16,10 @@ pub enum SceneError {
         /// The OS error.
         message: String,
     },
+    /// A glTF file (of a `[gltf]` table, or given on its own) that cannot be read as a
+    /// shot, naming the glTF object.
+    #[error(transparent)]
+    Gltf(#[from] crate::gltf::GltfError),
     /// The file was read but its content is wrong at a location.
     #[error("{}:{line}:{col}: {message}", file.display())]
     At {

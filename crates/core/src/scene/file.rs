@@ -20,7 +20,8 @@ use std::path::Path;
 
 use super::camera::camera;
 use super::error::{locate, toml_error};
-use super::raw::{RawCameraOnly, RawScene};
+use super::raw::{RawCameraOnly, RawGltfScene, RawScene};
+use super::shot::{glb_scene, parse_gltf_scene};
 use super::world::scene;
 use super::{CameraDesc, SceneDesc};
 
@@ -40,9 +41,30 @@ pub const MAX_SPP: u32 = 1 << 16;
 /// unknown or mistyped field, a value out of range, a key with both pose forms or
 /// neither, key times not strictly increasing, or a path the scheme cannot take.
 pub fn parse_scene(text: &str, file: &Path) -> Result<SceneDesc, SceneError> {
+    parse_scene_with_warnings(text, file).map(|(scene, _)| scene)
+}
+
+/// [`parse_scene`], with the warnings of what was read but ignored (a `[gltf]` table's
+/// textures, skipped lights, …; none for a scene without one).
+///
+/// A scene with a `[gltf]` table reads its glTF file (relative to `file`'s folder): see
+/// the README's glTF section for what it takes from each.
+///
+/// # Errors
+/// As [`parse_scene`]; [`SceneError::Gltf`] naming the glTF file and object.
+pub fn parse_scene_with_warnings(
+    text: &str,
+    file: &Path,
+) -> Result<(SceneDesc, Vec<String>), SceneError> {
+    let has_gltf = toml::from_str::<toml::Table>(text).is_ok_and(|t| t.contains_key("gltf"));
+    if has_gltf {
+        let raw: RawGltfScene = toml::from_str(text).map_err(|e| toml_error(file, text, e))?;
+        return parse_gltf_scene(&raw, text, file);
+    }
     let raw: RawScene = toml::from_str(text).map_err(|e| toml_error(file, text, e))?;
     let dir = file.parent().unwrap_or(Path::new("."));
-    scene(&raw, dir).map_err(|e| locate(file, text, e))
+    let scene = scene(&raw, dir).map_err(|e| locate(file, text, e))?;
+    Ok((scene, Vec::new()))
 }
 
 /// Parse only the `[camera]` table of scene text (other tables are not checked).
@@ -61,12 +83,34 @@ fn read(file: &Path) -> Result<String, SceneError> {
     })
 }
 
-/// Read and parse a scene file.
+/// Read and parse a scene file, or a `.gltf`/`.glb` shot on its own (warnings dropped:
+/// [`load_scene_with_warnings`] returns them).
 ///
 /// # Errors
 /// [`SceneError::Io`] when the file cannot be read, else as [`parse_scene`].
 pub fn load_scene(file: &Path) -> Result<SceneDesc, SceneError> {
-    parse_scene(&read(file)?, file)
+    load_scene_with_warnings(file).map(|(scene, _)| scene)
+}
+
+/// Whether `file` is a glTF file by its extension (`.gltf` or `.glb`, any case).
+fn is_gltf(file: &Path) -> bool {
+    file.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"))
+}
+
+/// Read a scene: a `.gltf`/`.glb` file on its own (every default of the README's glTF
+/// section), or a scene file ([`parse_scene_with_warnings`]); with the warnings of what
+/// was read but ignored, for the caller to print.
+///
+/// # Errors
+/// [`SceneError::Io`] when a scene file cannot be read, [`SceneError::Gltf`] for a glTF
+/// file that cannot be read as a shot, else as [`parse_scene`].
+pub fn load_scene_with_warnings(file: &Path) -> Result<(SceneDesc, Vec<String>), SceneError> {
+    if is_gltf(file) {
+        return glb_scene(file);
+    }
+    parse_scene_with_warnings(&read(file)?, file)
 }
 
 /// Read a scene file and parse only its `[camera]` table.
@@ -150,7 +194,10 @@ radiance = [0.1, 0.2, 0.3]
         // Rows in the file are rows of the matrix: the translation is the last column.
         let m = s.camera.path.key_matrices()[1];
         assert_eq!(m.w_axis.truncate(), DVec3::new(5.0, 1.0, 8.0));
-        assert_eq!(s.meshes[0].source.name(), Path::new("s/../meshes/bunny.obj"));
+        assert_eq!(
+            s.meshes[0].source.name(),
+            Path::new("s/../meshes/bunny.obj")
+        );
         let p = s.meshes[0]
             .world_from_object
             .transform_point3(DVec3::new(1.0, 1.0, 1.0));

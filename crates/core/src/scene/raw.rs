@@ -33,9 +33,16 @@ pub(super) struct RawImage {
     pub(super) seed: Option<Spanned<i64>>,
 }
 
-#[derive(Deserialize)]
+/// `[[camera.keys]]` as serde reads them.
+pub(super) type RawKeys = Spanned<Vec<Spanned<RawKey>>>;
+
+/// `[camera]`; `K` is [`RawKeys`] in a scene file of its own, `Option<RawKeys>` beside a
+/// `[gltf]` table (whose camera gives the keys unless the table does). As everywhere in
+/// a scene file, `[[camera.keys]]` needs an explicit `[camera]` before it: toml cannot
+/// span an implicit table.
+#[derive(Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub(super) struct RawCamera {
+pub(super) struct RawCamera<K = RawKeys> {
     pub(super) scheme: Option<Spanned<String>>,
     pub(super) shutter: Option<Spanned<Vec<f64>>>,
     pub(super) fps: Option<Spanned<f64>>,
@@ -47,31 +54,31 @@ pub(super) struct RawCamera {
     pub(super) table: Option<Spanned<RawTable>>,
     pub(super) lookup: Option<Spanned<String>>,
     pub(super) max_error_px: Option<Spanned<f64>>,
-    pub(super) keys: Spanned<Vec<Spanned<RawKey>>>,
+    pub(super) keys: K,
 }
 
-#[derive(Deserialize)]
+#[derive(Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawRolling {
     pub(super) readout: Spanned<f64>,
     pub(super) direction: Option<Spanned<String>>,
 }
 
-#[derive(Deserialize)]
+#[derive(Clone, Deserialize)]
 #[serde(untagged)]
 pub(super) enum RawWarp {
     Name(String),
     Bias { bias: f64 },
 }
 
-#[derive(Deserialize)]
+#[derive(Clone, Deserialize)]
 #[serde(untagged)]
 pub(super) enum RawTable {
     Count(i64),
     Name(String),
 }
 
-#[derive(Deserialize)]
+#[derive(Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawKey {
     pub(super) time: Spanned<f64>,
@@ -141,4 +148,29 @@ pub(super) struct RawAreaLight {
 #[serde(deny_unknown_fields)]
 pub(super) struct RawSky {
     pub(super) radiance: Spanned<Vec<f64>>,
+}
+
+/// A scene file with a `[gltf]` table: the shot's meshes, camera and sun come from the
+/// glTF file, beside Shutter's own image settings, camera overrides, meshes, lights
+/// and sky.
+#[derive(Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawGltfScene {
+    pub(super) gltf: Option<Spanned<RawGltf>>,
+    pub(super) image: Option<Spanned<RawImage>>,
+    pub(super) camera: Option<Spanned<RawCamera<Option<RawKeys>>>>,
+    #[serde(default)]
+    pub(super) mesh: Vec<Spanned<RawMesh>>,
+    pub(super) sun: Option<Spanned<RawSun>>,
+    #[serde(default)]
+    pub(super) area_light: Vec<Spanned<RawAreaLight>>,
+    pub(super) sky: Option<Spanned<RawSky>>,
+}
+
+/// `[gltf]`: the file (relative to the scene file) and the camera node's name.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawGltf {
+    pub(super) path: Spanned<String>,
+    pub(super) camera: Option<Spanned<String>>,
 }

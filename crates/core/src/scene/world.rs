@@ -11,8 +11,8 @@ use super::check::{colour, int_in, vec3};
 use super::error::Located;
 use super::file::{MAX_IMAGE_SIDE, MAX_SPP};
 use super::mesh::mesh;
-use super::raw::{RawImage, RawScene};
-use super::{AreaLight, ImageSettings, SceneDesc, Sun};
+use super::raw::{RawAreaLight, RawImage, RawMesh, RawScene, RawSky, RawSun};
+use super::{AreaLight, ImageSettings, MeshDesc, SceneDesc, Sun};
 
 /// `[image]`: width and height in 1..=[`MAX_IMAGE_SIDE`], spp in 1..=[`MAX_SPP`], a
 /// u32 seed; 640×480, 16 spp, seed 0 for what is absent.
@@ -46,13 +46,51 @@ pub(super) fn image(raw: Option<&Spanned<RawImage>>) -> Result<ImageSettings, Lo
 pub(super) fn scene(raw: &RawScene, dir: &Path) -> Result<SceneDesc, Located> {
     let image = image(raw.image.as_ref())?;
     let camera = camera(&raw.camera)?;
+    let w = world(
+        RawWorld {
+            mesh: &raw.mesh,
+            sun: raw.sun.as_ref(),
+            area_light: &raw.area_light,
+            sky: raw.sky.as_ref(),
+        },
+        dir,
+    )?;
+    Ok(SceneDesc {
+        image,
+        camera,
+        meshes: w.meshes,
+        sun: w.sun,
+        area_lights: w.area_lights,
+        sky: w.sky,
+    })
+}
+
+/// The tables of a scene file besides `[image]` and `[camera]`.
+pub(super) struct RawWorld<'a> {
+    pub(super) mesh: &'a [Spanned<RawMesh>],
+    pub(super) sun: Option<&'a Spanned<RawSun>>,
+    pub(super) area_light: &'a [Spanned<RawAreaLight>],
+    pub(super) sky: Option<&'a Spanned<RawSky>>,
+}
+
+/// What [`world`] reads: meshes, the sun, area lights and the sky.
+pub(super) struct World {
+    pub(super) meshes: Vec<MeshDesc>,
+    pub(super) sun: Option<Sun>,
+    pub(super) area_lights: Vec<AreaLight>,
+    pub(super) sky: DVec3,
+}
+
+/// Meshes, sun, area lights (refused when their edges are parallel) and sky, in that
+/// order.
+pub(super) fn world(raw: RawWorld<'_>, dir: &Path) -> Result<World, Located> {
     let meshes = raw
         .mesh
         .iter()
         .enumerate()
         .map(|(i, m)| mesh(i, m, dir))
         .collect::<Result<Vec<_>, _>>()?;
-    let sun = match &raw.sun {
+    let sun = match raw.sun {
         None => None,
         Some(s) => {
             let r = s.get_ref();
@@ -90,13 +128,11 @@ pub(super) fn scene(raw: &RawScene, dir: &Path) -> Result<SceneDesc, Located> {
             Ok(light)
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let sky = match &raw.sky {
+    let sky = match raw.sky {
         None => DVec3::ZERO,
         Some(s) => colour("sky.radiance", &s.get_ref().radiance)?,
     };
-    Ok(SceneDesc {
-        image,
-        camera,
+    Ok(World {
         meshes,
         sun,
         area_lights,

@@ -1,0 +1,254 @@
+//! glTF shots through the `shutter` binary (issue 12): a shot with an animated camera
+//! and a moving object renders bit for bit as the scene file that writes the same keys
+//! by hand, on the CPU reference and on the GPU; bad glTF files exit 2 naming the file
+//! and the glTF object, and write nothing.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use shutter_core::gltf::fixture::GltfWriter;
+
+mod bin_common;
+use bin_common::{binary, root};
+
+/// A fresh folder for one test's files.
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("shutter-gltf-e2e-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(binary()).args(args).output().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The unit quad (0,0,0), (1,0,0), (1,1,0), (0,1,0) as two triangles.
+const QUAD: [f32; 12] = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0];
+const QUAD_INDICES: [u32; 6] = [0, 1, 2, 0, 2, 3];
+/// The second key time: frame 1 at 24 fps, as the file stores it (f32).
+const T1: f32 = 1.0 / 24.0;
+const YFOV: f32 = 0.6;
+
+/// The shot: a static background (the quad scaled by 4 at z = −1, grey), an emissive
+/// quad moving +0.5 in x from t = 0 to T1, a camera moving from (0.5, 0.5, 4) to
+/// (1, 0.5, 4) over the same keys, and a directional light along −Z (the sun at +Z).
+fn shot_glb() -> Vec<u8> {
+    let mut w = GltfWriter::new();
+    let pos = w.floats(&QUAD, "VEC3", 3);
+    let idx = w.indices(&QUAD_INDICES);
+    let t = w.floats(&[0.0, T1], "SCALAR", 1);
+    let obj = w.floats(&[0.0, 0.0, 0.0, 0.5, 0.0, 0.0], "VEC3", 3);
+    let cam = w.floats(&[0.5, 0.5, 4.0, 1.0, 0.5, 4.0], "VEC3", 3);
+    let members = format!(
+        "\"extensionsUsed\": [\"KHR_lights_punctual\"], \
+         \"extensions\": {{\"KHR_lights_punctual\": {{\"lights\": [{{\"type\": \"directional\", \"color\": [1.0, 0.5, 0.25], \"intensity\": 2.0}}]}}}}, \
+         \"scenes\": [{{\"nodes\": [0, 1, 2, 3]}}], \
+         \"nodes\": [{{\"mesh\": 0, \"translation\": [-1.5, -1.5, -1.0], \"scale\": [4.0, 4.0, 4.0]}}, {{\"mesh\": 1}}, \
+           {{\"name\": \"Cam\", \"camera\": 0, \"translation\": [0.5, 0.5, 4.0]}}, {{\"extensions\": {{\"KHR_lights_punctual\": {{\"light\": 0}}}}}}], \
+         \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}, \"indices\": {idx}, \"material\": 0}}]}}, \
+           {{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}, \"indices\": {idx}, \"material\": 1}}]}}], \
+         \"materials\": [{{\"pbrMetallicRoughness\": {{\"baseColorFactor\": [0.5, 0.5, 0.5, 1.0]}}, \"doubleSided\": true}}, \
+           {{\"pbrMetallicRoughness\": {{\"baseColorFactor\": [0.25, 0.25, 0.25, 1.0]}}, \"emissiveFactor\": [1.0, 0.75, 0.5], \"doubleSided\": true}}], \
+         \"cameras\": [{{\"type\": \"perspective\", \"perspective\": {{\"yfov\": {YFOV:?}, \"aspectRatio\": 1.5, \"znear\": 0.1}}}}], \
+         \"animations\": [{{\"samplers\": [{{\"input\": {t}, \"output\": {obj}}}, {{\"input\": {t}, \"output\": {cam}}}], \
+           \"channels\": [{{\"sampler\": 0, \"target\": {{\"node\": 1, \"path\": \"translation\"}}}}, {{\"sampler\": 1, \"target\": {{\"node\": 2, \"path\": \"translation\"}}}}]}}]"
+    );
+    w.glb(&members)
+}
+
+/// Rows of [I | t] as a scene file writes a matrix.
+fn translation_rows(t: [f64; 3]) -> String {
+    format!(
+        "[[1.0, 0.0, 0.0, {:?}], [0.0, 1.0, 0.0, {:?}], [0.0, 0.0, 1.0, {:?}], [0.0, 0.0, 0.0, 1.0]]",
+        t[0], t[1], t[2]
+    )
+}
+
+/// The same shot written by hand as a scene file: the keys, the 24 fps film shutter,
+/// the fov (yfov in degrees, from the same f32), the materials and the sun. The
+/// background's matrix is diag(4, 4, 4) with translation (−1.5, −1.5, −1).
+fn equivalent_toml(t1: f64, dx: f64) -> String {
+    let fov = f64::from(YFOV).to_degrees();
+    let key = |time: f64, eye: [f64; 3]| {
+        format!(
+            "[[camera.keys]]\ntime = {time:?}\ncamera_to_world = {}\nfov = {fov:?}\n",
+            translation_rows(eye)
+        )
+    };
+    format!(
+        "[camera]\nfps = 24.0\n{}{}\
+         [[mesh]]\npath = \"quad.obj\"\nalbedo = [0.5, 0.5, 0.5]\n\
+         object_to_world = [[4.0, 0.0, 0.0, -1.5], [0.0, 4.0, 0.0, -1.5], [0.0, 0.0, 4.0, -1.0], [0.0, 0.0, 0.0, 1.0]]\n\
+         [[mesh]]\npath = \"quad.obj\"\nalbedo = [0.25, 0.25, 0.25]\nemission = [1.0, 0.75, 0.5]\n\
+         [[mesh.keys]]\ntime = 0.0\nobject_to_world = {}\n[[mesh.keys]]\ntime = {t1:?}\nobject_to_world = {}\n\
+         [sun]\ndirection = [0.0, 0.0, 1.0]\nirradiance = [2.0, 1.0, 0.5]\n",
+        key(0.0, [0.5, 0.5, 4.0]),
+        key(t1, [1.0, 0.5, 4.0]),
+        translation_rows([0.0; 3]),
+        translation_rows([dx, 0.0, 0.0]),
+    )
+}
+
+/// Write the shot, the OBJ quad and the scene file into `d`.
+fn write_pair(d: &Path) -> (PathBuf, PathBuf) {
+    let glb = d.join("shot.glb");
+    std::fs::write(&glb, shot_glb()).unwrap();
+    std::fs::write(
+        d.join("quad.obj"),
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n",
+    )
+    .unwrap();
+    let toml = d.join("same.toml");
+    std::fs::write(&toml, equivalent_toml(f64::from(T1), 0.5)).unwrap();
+    (glb, toml)
+}
+
+/// Render `scene` to `out` (48×32, 4 spp), on the CPU reference when `cpu`.
+fn render(scene: &Path, out: &Path, cpu: bool) -> Vec<u8> {
+    let (s, o) = (scene.display().to_string(), out.display().to_string());
+    let mut args = vec!["render", &s, "--size", "48x32", "--spp", "4", "-o", &o];
+    if cpu {
+        args.push("--cpu");
+    }
+    let r = run(&args);
+    assert!(r.status.success(), "{}", stderr(&r));
+    assert!(
+        !stderr(&r).contains("no Vulkan adapter"),
+        "the GPU half needs an adapter: {}",
+        stderr(&r)
+    );
+    std::fs::read(out).unwrap()
+}
+
+#[test]
+fn a_gltf_shot_renders_bit_for_bit_as_its_scene_file() {
+    let d = dir("same");
+    let (glb, toml) = write_pair(&d);
+    for cpu in [true, false] {
+        let a = render(&glb, &d.join(format!("glb-{cpu}.exr")), cpu);
+        let b = render(&toml, &d.join(format!("toml-{cpu}.exr")), cpu);
+        assert!(
+            a == b,
+            "cpu = {cpu}: the glTF shot and its scene file render differently"
+        );
+    }
+    // The motion is seen: the same scene file with the object's second key at its
+    // first renders differently.
+    let still = equivalent_toml(f64::from(T1), 0.0);
+    let still_toml = d.join("still.toml");
+    std::fs::write(&still_toml, still).unwrap();
+    let a = render(&toml, &d.join("moving.exr"), true);
+    let b = render(&still_toml, &d.join("still.exr"), true);
+    assert!(a != b, "the moving object leaves no trace");
+}
+
+/// Bad glTF through the binary: exit 2, a message naming the file and the object, and
+/// no output file.
+#[test]
+fn bad_gltf_exits_2_and_writes_nothing() {
+    let d = dir("bad");
+    let good = shot_glb();
+    let mut lines = GltfWriter::new();
+    let pos = lines.floats(&QUAD, "VEC3", 3);
+    let lines_members = format!("\"nodes\": [{{\"mesh\": 0}}], \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}, \"mode\": 1}}]}}]");
+    let cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        (
+            "truncated.glb",
+            good[..good.len() - 40].to_vec(),
+            ": file: ",
+        ),
+        (
+            "lines.glb",
+            lines.glb(&lines_members),
+            ": meshes[0].primitives[0]: ",
+        ),
+        (
+            "nocamera.glb",
+            {
+                let mut w = GltfWriter::new();
+                let pos = w.floats(&QUAD[..9], "VEC3", 3);
+                w.glb(&format!("\"nodes\": [{{\"mesh\": 0}}], \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}}}]}}]"))
+            },
+            ": cameras: ",
+        ),
+        (
+            "nobuffer.gltf",
+            {
+                let mut w = GltfWriter::new();
+                let pos = w.floats(&QUAD[..9], "VEC3", 3);
+                w.json(Some("gone.bin"), &format!("\"nodes\": [{{\"mesh\": 0}}], \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}}}]}}]")).into_bytes()
+            },
+            ": buffers[0]: ",
+        ),
+    ];
+    for (name, bytes, object) in cases {
+        let f = d.join(name);
+        std::fs::write(&f, bytes).unwrap();
+        let out = d.join(format!("{name}.png"));
+        let (s, o) = (f.display().to_string(), out.display().to_string());
+        let r = run(&["render", &s, "-o", &o, "--cpu"]);
+        let e = stderr(&r);
+        assert_eq!(r.status.code(), Some(2), "{name}: {e}");
+        assert!(
+            e.contains(&format!("{}{object}", f.display())),
+            "{name}: {e}"
+        );
+        assert!(!out.exists(), "{name}: an output was written");
+    }
+    // A scene file naming a camera node that is absent.
+    std::fs::write(d.join("shot.glb"), &good).unwrap();
+    let scene = d.join("crane.toml");
+    std::fs::write(&scene, "[gltf]\npath = \"shot.glb\"\ncamera = \"Crane\"\n").unwrap();
+    let out = d.join("crane.png");
+    let r = run(&[
+        "render",
+        &scene.display().to_string(),
+        "-o",
+        &out.display().to_string(),
+        "--cpu",
+    ]);
+    assert_eq!(r.status.code(), Some(2), "{}", stderr(&r));
+    assert!(
+        stderr(&r).contains("shot.glb: nodes: no node of the scene is named `Crane`"),
+        "{}",
+        stderr(&r)
+    );
+    assert!(!out.exists());
+}
+
+/// The shipped shot (`cargo run -p shutter-core --example make-shot`): 2 s at 24 fps,
+/// keyed every 6 frames from frame 1 (1/24 s) to 49; an animated camera, the moving
+/// cube and three still meshes; it renders frame 1 (its default) on the CPU reference.
+#[test]
+fn the_shipped_shot_reads_and_renders() {
+    let shot = root().join("assets/shots/shot.glb");
+    let (s, warnings) = shutter_core::scene::load_scene_with_warnings(&shot).unwrap();
+    assert!(warnings.is_empty(), "{warnings:?}");
+    let keys = s.camera.path.keys();
+    assert_eq!(keys.len(), 9);
+    assert!((keys[0].time - 1.0 / 24.0).abs() < 1e-7 && (keys[8].time - 49.0 / 24.0).abs() < 1e-6);
+    assert_eq!(s.meshes.len(), 4);
+    assert_eq!(s.meshes.iter().filter(|m| m.motion.is_some()).count(), 1);
+    assert!(s.sun.is_some());
+    assert_eq!((s.image.width, s.image.height), (640, 360));
+    let d = dir("shipped");
+    let out = d.join("frame1.png");
+    let r = run(&[
+        "render",
+        &shot.display().to_string(),
+        "--size",
+        "64x36",
+        "--spp",
+        "2",
+        "--cpu",
+        "-o",
+        &out.display().to_string(),
+    ]);
+    assert!(r.status.success(), "{}", stderr(&r));
+    assert!(out.exists());
+}
