@@ -16,15 +16,34 @@ pub(super) struct Document {
     pub(super) buffers: Vec<Vec<u8>>,
 }
 
+/// What is wrong with a `.glb` container (glTF 2.0 §4), in words.
+fn glb_error(e: &gltf::binary::Error) -> String {
+    use gltf::binary::Error as B;
+    match e {
+        B::Length {
+            length,
+            length_read,
+        } => format!(
+            "truncated .glb: its header declares {length} bytes but the file holds {length_read}"
+        ),
+        B::ChunkLength {
+            ty,
+            length,
+            length_read,
+        } => format!(
+            "truncated .glb: its {ty:?} chunk declares {length} bytes but {length_read} remain"
+        ),
+        B::Magic(m) => format!("not a .glb: the file starts with {m:?}, not `glTF`"),
+        B::Version(v) => format!("a .glb of version {v}: only glTF 2 is read"),
+        other => format!("not a valid .glb (truncated or malformed): {other:?}"),
+    }
+}
+
 /// The message of the `gltf` crate's error, with the glTF object it names where it
 /// names one (a validation error carries its JSON path).
 fn parse_error(file: &Path, e: gltf::Error) -> GltfError {
     match e {
-        gltf::Error::Binary(b) => at(
-            file,
-            "file",
-            format!("not a valid binary glTF (.glb), truncated or malformed: {b:?}"),
-        ),
+        gltf::Error::Binary(b) => at(file, "file", glb_error(&b)),
         gltf::Error::Deserialize(j) => at(file, "file", format!("not valid glTF JSON: {j}")),
         gltf::Error::Validation(list) => match list.first() {
             Some((path, why)) => at(file, path.as_str(), format!("invalid: {why:?}")),
