@@ -252,3 +252,38 @@ fn the_shipped_shot_reads_and_renders() {
     assert!(r.status.success(), "{}", stderr(&r));
     assert!(out.exists());
 }
+
+/// Two moving nodes instancing one glTF mesh share one object-space tree (the sharing
+/// keys on the mesh source: the same in-memory triangles), as two moving meshes of one
+/// OBJ file do; a third moving node with another mesh gets its own.
+#[test]
+fn moving_instances_of_one_gltf_mesh_share_their_tree() {
+    let d = dir("share");
+    let mut w = GltfWriter::new();
+    let pos = w.floats(&QUAD, "VEC3", 3);
+    let idx = w.indices(&QUAD_INDICES);
+    let pos2 = w.floats(&QUAD[..9], "VEC3", 3);
+    let t = w.floats(&[0.0, 1.0], "SCALAR", 1);
+    let v = w.floats(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0], "VEC3", 3);
+    let channel = |s: usize, n: usize| {
+        format!("{{\"sampler\": {s}, \"target\": {{\"node\": {n}, \"path\": \"translation\"}}}}")
+    };
+    let members = format!(
+        "\"nodes\": [{{\"mesh\": 0}}, {{\"mesh\": 0}}, {{\"mesh\": 1}}, {{\"camera\": 0, \"translation\": [0.0, 0.0, 5.0]}}], \
+         \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}, \"indices\": {idx}}}]}}, {{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos2}}}}}]}}], \
+         \"cameras\": [{{\"type\": \"perspective\", \"perspective\": {{\"yfov\": 0.8, \"znear\": 0.1}}}}], \
+         \"animations\": [{{\"samplers\": [{{\"input\": {t}, \"output\": {v}}}, {{\"input\": {t}, \"output\": {v}}}, {{\"input\": {t}, \"output\": {v}}}], \
+           \"channels\": [{}, {}, {}]}}]",
+        channel(0, 0),
+        channel(1, 1),
+        channel(2, 2)
+    );
+    let f = d.join("share.glb");
+    std::fs::write(&f, w.glb(&members)).unwrap();
+    let mut desc = shutter_core::scene::load_scene(&f).unwrap();
+    desc.camera.shutter.open = 0.0;
+    desc.camera.shutter.close = 1.0;
+    let scene = shutter_render::Scene::load(&desc).unwrap();
+    assert_eq!(scene.instance_count(), 3);
+    assert_eq!(scene.blas_count(), 2);
+}

@@ -328,7 +328,8 @@ impl Scene {
         self.instances.len()
     }
 
-    /// Number of object-space BVHs (one per distinct moving mesh file).
+    /// Number of object-space BVHs (one per distinct moving mesh source: an OBJ file, or
+    /// a glTF mesh's primitive however many nodes instance it).
     pub fn blas_count(&self) -> usize {
         self.blases.len()
     }

@@ -46,7 +46,19 @@ fn parse_error(file: &Path, e: gltf::Error) -> GltfError {
         gltf::Error::Binary(b) => at(file, "file", glb_error(&b)),
         gltf::Error::Deserialize(j) => at(file, "file", format!("not valid glTF JSON: {j}")),
         gltf::Error::Validation(list) => match list.first() {
-            Some((path, why)) => at(file, path.as_str(), format!("invalid: {why:?}")),
+            Some((path, why)) => {
+                // The crate writes `extensionsRequired[0] = "X"`: the object, then its value.
+                let (object, value) = path
+                    .as_str()
+                    .split_once(" = ")
+                    .unwrap_or((path.as_str(), ""));
+                let value = if value.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {value}")
+                };
+                at(file, object, format!("{why}{value}"))
+            }
             None => at(file, "file", "invalid glTF"),
         },
         other => at(file, "file", other.to_string()),

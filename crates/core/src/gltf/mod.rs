@@ -50,13 +50,9 @@ pub struct GltfShot {
     pub warnings: Vec<String>,
 }
 
-/// The extensions whose meaning Shutter reads or may safely ignore; a file that
-/// *requires* another (e.g. `KHR_draco_mesh_compression`) is refused.
-const KNOWN_EXTENSIONS: [&str; 3] = [
-    "KHR_lights_punctual",
-    "KHR_materials_emissive_strength",
-    "KHR_materials_ior",
-];
+/// The extensions Shutter reads; a file that *requires* another (e.g.
+/// `KHR_draco_mesh_compression`, `KHR_mesh_quantization`) is refused.
+const KNOWN_EXTENSIONS: [&str; 2] = ["KHR_lights_punctual", "KHR_materials_emissive_strength"];
 
 /// Read a glTF file: its default scene's meshes, materials, node motion, the camera of
 /// the node named `camera_node` (or the first camera) and the sun.
@@ -69,6 +65,8 @@ const KNOWN_EXTENSIONS: [&str; 3] = [
 /// an extension required but not read.
 pub fn read_gltf(file: &Path, camera_node: Option<&str>) -> Result<GltfShot, GltfError> {
     let doc = Document::open(file)?;
+    // The gltf crate refuses the extensions it does not know; this refuses those it
+    // knows but Shutter does not read.
     if let Some(ext) = doc
         .doc
         .extensions_required()

@@ -337,6 +337,15 @@ fn bad_inputs_name_the_file_and_the_object() {
         "animations[0].samplers[0]",
         "CubicSpline",
     );
+    // An extension required but not read.
+    let mut w = GltfWriter::new();
+    let members = simple(&mut w, "", "", ", \"extensionsUsed\": [\"KHR_draco_mesh_compression\"], \"extensionsRequired\": [\"KHR_draco_mesh_compression\"]");
+    check(
+        "draco.glb",
+        &w.glb(&members),
+        "extensionsRequired[0]",
+        "Unsupported extension \"KHR_draco_mesh_compression\"",
+    );
     // Not JSON at all.
     check("junk.gltf", b"{ not json", "file", "JSON");
     // An absent file.
