@@ -147,7 +147,7 @@ fn table_size(raw: Option<&Spanned<RawTable>>) -> Result<TableSize, Located> {
 }
 
 /// `camera.keys`: at least one key, times strictly increasing.
-fn keys(raw: &Spanned<Vec<Spanned<RawKey>>>) -> Result<Vec<Key>, Located> {
+pub(super) fn keys(raw: &Spanned<Vec<Spanned<RawKey>>>) -> Result<Vec<Key>, Located> {
     let raw_keys = raw.get_ref();
     if raw_keys.is_empty() {
         return Err(Located::new(
@@ -196,7 +196,7 @@ fn shutter_interval(raw: Option<&Spanned<Vec<f64>>>, keys: &[Key]) -> Result<(f6
 /// `camera.frame_offset` (0 when absent). The film fields without `fps`, or `fps` with
 /// `shutter`, are errors. Without `fps`: `None` when `shutter` gives an explicit interval
 /// (the scene has no frames), else [`FilmClock::DEFAULT`] (24 fps, 180°, centred).
-fn film_clock(c: &RawCamera) -> Result<Option<FilmClock>, Located> {
+fn film_clock<K>(c: &RawCamera<K>) -> Result<Option<FilmClock>, Located> {
     let Some(fps) = &c.fps else {
         let stray = [
             ("shutter_angle", c.shutter_angle.as_ref().map(|x| x.span())),
@@ -253,7 +253,11 @@ fn film_clock(c: &RawCamera) -> Result<Option<FilmClock>, Located> {
 
 /// The interval of the film shutter's `camera.frame` (the frame at the first key's time,
 /// t₀·fps + frame_offset, when absent), as [`FilmClock::interval`] derives it.
-fn film_interval(c: &RawCamera, clock: &FilmClock, keys: &[Key]) -> Result<(f64, f64), Located> {
+fn film_interval<K>(
+    c: &RawCamera<K>,
+    clock: &FilmClock,
+    keys: &[Key],
+) -> Result<(f64, f64), Located> {
     let frame = c
         .frame
         .as_ref()
@@ -293,7 +297,16 @@ fn rolling(raw: Option<&Spanned<RawRolling>>) -> Result<RollingShutter, Located>
 /// warp, budget, table size, keys, shutter, then the path the scheme builds; with the
 /// film clock of the scene's frames ([`film_clock`]).
 pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<(CameraDesc, Option<FilmClock>), Located> {
-    let c = raw.get_ref();
+    camera_with_keys(raw.get_ref(), raw.span(), || keys(&raw.get_ref().keys))
+}
+
+/// A `[camera]` table whose keys come from `keys` (the table's own, or a glTF camera's),
+/// checked as [`camera`] does; `span` locates errors of the path.
+pub(super) fn camera_with_keys<K>(
+    c: &RawCamera<K>,
+    span: std::ops::Range<usize>,
+    keys: impl FnOnce() -> Result<Vec<Key>, Located>,
+) -> Result<(CameraDesc, Option<FilmClock>), Located> {
     let scheme = match &c.scheme {
         None => Scheme::TrsSlerp,
         Some(s) => s
@@ -312,14 +325,14 @@ pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<(CameraDesc, Option<Fil
     let max_error_px = max_error_px(c.max_error_px.as_ref())?;
     let table = table_size(c.table.as_ref())?;
     let rolling = rolling(c.rolling_shutter.as_ref())?;
-    let keys = keys(&c.keys)?;
+    let keys = keys()?;
     let clock = film_clock(c)?;
     let (open, close) = match (&c.fps, &clock) {
         (Some(_), Some(clock)) => film_interval(c, clock, &keys)?,
         _ => shutter_interval(c.shutter.as_ref(), &keys)?,
     };
     let path = CameraPath::new(scheme, keys)
-        .map_err(|e| Located::new(raw.span(), format!("camera path ({scheme}): {e}")))?;
+        .map_err(|e| Located::new(span, format!("camera path ({scheme}): {e}")))?;
     let desc = CameraDesc {
         path,
         shutter: Shutter { open, close, warp },
