@@ -195,6 +195,18 @@ struct InstanceEntry {
     object_from_world: mat4x4<f32>,
 }
 
+// One node of the top level over the instances' motion boxes (layout.rs TlasNode):
+// depth-first, `skip` the node after its subtree; `item` an instance index, TLAS_STATIC
+// (the static tree, entered without a box test) or TLAS_INNER.
+struct TlasNode {
+    bounds_min: vec3<f32>,
+    skip: u32,
+    bounds_max: vec3<f32>,
+    item: u32,
+}
+const TLAS_INNER: u32 = 0xffffffffu;
+const TLAS_STATIC: u32 = 0xfffffffeu;
+
 // Scene: one update per scene.
 @group(0) @binding(0) var<storage, read> nodes: array<vec4<u32>>;
 @group(0) @binding(1) var<storage, read> triangles: array<Triangle>;
@@ -202,6 +214,7 @@ struct InstanceEntry {
 @group(0) @binding(3) var<storage, read> lights: array<AreaLight>;
 @group(0) @binding(4) var<storage, read> instances: array<InstanceRecord>;
 @group(0) @binding(5) var<storage, read> instance_entries: array<InstanceEntry>;
+@group(0) @binding(6) var<storage, read> tlas: array<TlasNode>;
 // Frame: camera and settings.
 @group(1) @binding(0) var<uniform> frame: FrameParams;
 @group(1) @binding(1) var<uniform> camera: CameraParams;

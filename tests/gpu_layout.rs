@@ -178,3 +178,4 @@ probe_struct!(trace_ray_layout, TraceRay, [origin: "v3", tmax: "f", direction: "
 probe_struct!(trace_hit_layout, TraceHit, [primitive: "u", t: "f", _pad0: "u", _pad1: "u"]);
 probe_struct!(instance_record_layout, InstanceRecord, [bounds_min: "v3", entry_base: "u", bounds_max: "v3", entry_count: "u", node_base: "u", triangle_base: "u", slot_base: "u", material: "u", lookup: "u", _pad0: "u", _pad1: "u", _pad2: "u"]);
 probe_struct!(instance_entry_layout, InstanceEntry, [world_from_object: "m4", object_from_world: "m4"]);
+probe_struct!(tlas_node_layout, TlasNode, [bounds_min: "v3", skip: "u", bounds_max: "v3", item: "u"]);

@@ -14,7 +14,9 @@ use crate::error::RenderError;
 use crate::image::Image;
 use crate::instance::Instance;
 use crate::job::RenderJob;
-use crate::layout::{AreaLight, RenderMode, TraceHit, TraceRay, Triangle, LIGHT_HIT_BIT, MISS};
+use crate::layout::{
+    AreaLight, RenderMode, TraceHit, TraceRay, Triangle, LIGHT_HIT_BIT, MISS, TLAS_STATIC,
+};
 use crate::sampling::{sample_1d, sample_2d, DIM_LIGHT, DIM_PIXEL, DIM_TIME};
 use crate::scene::Scene;
 use crate::twin::CameraTwin;
@@ -126,8 +128,37 @@ fn object_ray(inst: &Instance, origin: Vec3, direction: Vec3, time: f32) -> (Vec
     )
 }
 
-/// Closest hit at shutter fraction `time`: (t, slot) or (tmax, MISS). The static tree
-/// first, then every moving instance the ray's box test admits.
+/// The hit in one leaf of the top level ([`crate::tlas`]): the static tree, or instance
+/// `item` with the ray in its object space; `any` for any hit rather than the closest.
+fn hit_in_leaf(
+    scene: &Scene,
+    item: u32,
+    (origin, direction): (Vec3, Vec3),
+    tmax: f32,
+    time: f32,
+    any: bool,
+) -> (f32, u32) {
+    let within = if any { any_in } else { closest_in };
+    if item == TLAS_STATIC {
+        return within(&scene.bvh, &scene.triangles, origin, direction, tmax);
+    }
+    let inst = &scene.instances[item as usize];
+    let (o, d) = object_ray(inst, origin, direction, time);
+    let blas = &scene.blases[inst.blas];
+    let (t, slot) = within(&blas.bvh, &blas.triangles, o, d, tmax);
+    (
+        t,
+        if slot == MISS {
+            MISS
+        } else {
+            inst.slot_base + slot
+        },
+    )
+}
+
+/// Closest hit at shutter fraction `time`: (t, slot) or (tmax, MISS). The top level's
+/// leaves in its walk's order (the static tree first); a nearer hit replaces the best
+/// only when strictly nearer, so exact ties keep the earlier leaf's.
 pub(crate) fn closest_hit(
     scene: &Scene,
     origin: Vec3,
@@ -135,18 +166,14 @@ pub(crate) fn closest_hit(
     tmax: f32,
     time: f32,
 ) -> (f32, u32) {
-    let mut best = closest_in(&scene.bvh, &scene.triangles, origin, direction, tmax);
-    for inst in &scene.instances {
-        if !inst.hit_by(origin, direction, best.0) {
-            continue;
+    let mut best = (tmax, MISS);
+    scene.tlas.walk(origin, direction, tmax, |item, t| {
+        let hit = hit_in_leaf(scene, item, (origin, direction), t, time, false);
+        if hit.1 != MISS {
+            best = hit;
         }
-        let (o, d) = object_ray(inst, origin, direction, time);
-        let blas = &scene.blases[inst.blas];
-        let (t, slot) = closest_in(&blas.bvh, &blas.triangles, o, d, best.0);
-        if slot != MISS {
-            best = (t, inst.slot_base + slot);
-        }
-    }
+        Some(best.0)
+    });
     best
 }
 
@@ -158,22 +185,12 @@ pub(crate) fn any_hit(
     tmax: f32,
     time: f32,
 ) -> (f32, u32) {
-    let hit = any_in(&scene.bvh, &scene.triangles, origin, direction, tmax);
-    if hit.1 != MISS {
-        return hit;
-    }
-    for inst in &scene.instances {
-        if !inst.hit_by(origin, direction, tmax) {
-            continue;
-        }
-        let (o, d) = object_ray(inst, origin, direction, time);
-        let blas = &scene.blases[inst.blas];
-        let (t, slot) = any_in(&blas.bvh, &blas.triangles, o, d, tmax);
-        if slot != MISS {
-            return (t, inst.slot_base + slot);
-        }
-    }
-    (tmax, MISS)
+    let mut found = (tmax, MISS);
+    scene.tlas.walk(origin, direction, tmax, |item, t| {
+        found = hit_in_leaf(scene, item, (origin, direction), t, time, true);
+        (found.1 == MISS).then_some(t)
+    });
+    found
 }
 
 /// The material index and the (unnormalised) world-space geometric normal of the

@@ -12,9 +12,9 @@
 //! (det M·M⁻ᵀ) applied to e₁ × e₂: the inverse transpose up to a positive scale or a
 //! sign, and shading faces it toward the ray anyway.
 //!
-//! The top level is a linear list of the instances' boxes ([`Instance::hit_by`], a slab
-//! test): scenes hold a few moving meshes, not thousands; the static triangles stay in
-//! the scene's one world-space CWBVH, traversed first exactly as without instances.
+//! Above the instances is the top level ([`crate::tlas`]): a binary tree over their
+//! motion boxes; the static triangles stay in the scene's one world-space CWBVH, the top
+//! level's first leaf, traversed first exactly as without instances.
 
 use std::time::{Duration, Instant};
 
@@ -173,23 +173,9 @@ impl Instance {
             }
         }
     }
-
-    /// True when the ray o + t·d meets the instance's box for some t in [0, tmax] (a slab
-    /// test; an axis whose product is NaN does not constrain, so the test errs toward a
-    /// hit).
-    pub fn hit_by(&self, origin: Vec3, direction: Vec3, tmax: f32) -> bool {
-        let inv = direction.recip();
-        let t0 = (self.bounds_min - origin) * inv;
-        let t1 = (self.bounds_max - origin) * inv;
-        let near = t0.min(t1);
-        let far = t0.max(t1);
-        let enter = near.x.max(near.y).max(near.z).max(0.0);
-        let exit = far.x.min(far.y).min(far.z).min(tmax);
-        enter <= exit
-    }
 }
 
-/// The inverse of an affine matrix by cofactors, as `affine_inverse` of traverse.wgsl
+/// The inverse of an affine matrix by cofactors, as `affine_inverse` of instances.wgsl
 /// computes it: rows (c₁ × c₂, c₂ × c₀, c₀ × c₁)/det of the linear part's columns cᵢ, and
 /// the translation −L⁻¹·t.
 pub(crate) fn affine_inverse(m: &Mat4) -> Mat4 {
@@ -225,6 +211,8 @@ pub(crate) struct GpuInstances {
     pub records: Vec<crate::layout::InstanceRecord>,
     /// Every instance's entries.
     pub entries: Vec<crate::layout::InstanceEntry>,
+    /// The top level's nodes (a placeholder with an empty box when it has none).
+    pub tlas: Vec<crate::layout::TlasNode>,
 }
 
 impl GpuInstances {
@@ -281,11 +269,22 @@ impl GpuInstances {
                 ..Default::default()
             });
         }
+        let mut tlas = scene.tlas.nodes.clone();
+        if tlas.is_empty() {
+            // No triangles at all: a node no ray meets (the walk then goes to node 1, the end).
+            tlas.push(crate::layout::TlasNode {
+                bounds_min: [f32::MAX; 3],
+                skip: 1,
+                bounds_max: [f32::MIN; 3],
+                item: crate::layout::TLAS_INNER,
+            });
+        }
         GpuInstances {
             nodes,
             triangles,
             records,
             entries,
+            tlas,
         }
     }
 }
@@ -341,8 +340,10 @@ mod tests {
         assert_eq!(n.at(0.3).0.w_axis.x, 5.0);
         assert!(i.bounds_min.x <= -1.0 && i.bounds_max.x >= 11.0);
         // A ray down −z at x = 8 meets the box; one at x = 12 misses it.
-        assert!(i.hit_by(Vec3::new(8.0, 0.0, 0.0), -Vec3::Z, f32::INFINITY));
-        assert!(!i.hit_by(Vec3::new(12.0, 0.0, 0.0), -Vec3::Z, f32::INFINITY));
-        assert!(!i.hit_by(Vec3::new(8.0, 0.0, 0.0), -Vec3::Z, 1.0));
+        let hit_by =
+            |o, tmax| crate::tlas::box_hit_by(i.bounds_min, i.bounds_max, o, -Vec3::Z, tmax);
+        assert!(hit_by(Vec3::new(8.0, 0.0, 0.0), f32::INFINITY));
+        assert!(!hit_by(Vec3::new(12.0, 0.0, 0.0), f32::INFINITY));
+        assert!(!hit_by(Vec3::new(8.0, 0.0, 0.0), 1.0));
     }
 }

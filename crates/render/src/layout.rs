@@ -138,6 +138,31 @@ pub struct InstanceRecord {
 }
 const _: () = assert!(size_of::<InstanceRecord>() == 64);
 
+/// `TlasNode::item` of an inner node of the top level (`TLAS_INNER` in common.wgsl).
+pub const TLAS_INNER: u32 = MISS;
+/// `TlasNode::item` of the leaf that stands for the static tree (`TLAS_STATIC`): it is
+/// entered without a box test (the static CWBVH tests its own root).
+pub const TLAS_STATIC: u32 = MISS - 1;
+
+/// One node of the top level over the instances' motion boxes (`TlasNode` in
+/// common.wgsl; built by `crate::tlas::Tlas`), stored depth-first with an escape index
+/// (Smits 1998, "Efficiency issues for ray tracing"): a ray that meets an inner node's
+/// box goes on to the next node (its first child), otherwise, and after a leaf, to
+/// `skip`, the first node after the subtree. No traversal stack is needed.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct TlasNode {
+    /// Smallest corner of the box (render space): the union of the subtree's motion bounds.
+    pub bounds_min: [f32; 3],
+    /// The node after this subtree.
+    pub skip: u32,
+    /// Largest corner of the box.
+    pub bounds_max: [f32; 3],
+    /// An instance index (a leaf), [`TLAS_STATIC`] or [`TLAS_INNER`].
+    pub item: u32,
+}
+const _: () = assert!(size_of::<TlasNode>() == 32);
+
 /// One entry of an instance's table (`InstanceEntry` in common.wgsl): world_from_object
 /// relative to the render origin and its inverse, column-major.
 #[repr(C)]

@@ -27,6 +27,7 @@ pub mod layout;
 mod output;
 pub mod sampling;
 mod scene;
+mod tlas;
 pub mod twin;
 
 pub use camera::{FrameCamera, EXACT_SCHEMES};

@@ -13,6 +13,7 @@ use shutter_core::Aabb;
 use crate::error::RenderError;
 use crate::instance::{to_f32, Blas, Instance};
 use crate::layout::{self, Triangle, STACK_SIZE};
+use crate::tlas::Tlas;
 
 /// A mesh material: diffuse albedo and emission, linear RGB.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -62,6 +63,9 @@ pub struct Scene {
     pub(crate) blases: Vec<Blas>,
     /// The moving meshes, in slot order (slots after the static triangles').
     pub(crate) instances: Vec<Instance>,
+    /// The top level: the static tree (when it has triangles), then a tree over the
+    /// instances' motion boxes.
+    pub(crate) tlas: Tlas,
     build_time: Duration,
 }
 
@@ -140,6 +144,12 @@ impl Scene {
             for (mi, motion, tris, first) in moving {
                 scene.add_instance(desc, mi, motion, &tris, first)?;
             }
+            let boxes: Vec<_> = scene
+                .instances
+                .iter()
+                .map(|i| (i.bounds_min, i.bounds_max))
+                .collect();
+            scene.tlas = Tlas::build(&boxes, !scene.triangles.is_empty());
         }
         Ok(scene)
     }
@@ -302,6 +312,7 @@ impl Scene {
                 s.irradiance.as_vec3(),
             )
         });
+        let tlas = Tlas::build(&[], !gpu_triangles.is_empty());
         Ok(Scene {
             origin,
             bvh,
@@ -313,6 +324,7 @@ impl Scene {
             sky: lighting.sky.as_vec3(),
             blases: Vec::new(),
             instances: Vec::new(),
+            tlas,
             build_time,
         })
     }

@@ -12,7 +12,7 @@ use crate::layout::{
     self, CameraEntry, CameraParams, ExactKey, FrameParams, PassParams, TraceHit, TraceRay,
     Triangle,
 };
-use crate::layout::{InstanceEntry, InstanceRecord};
+use crate::layout::{InstanceEntry, InstanceRecord, TlasNode};
 use crate::scene::Scene;
 use crate::twin::CameraTwin;
 
@@ -114,19 +114,21 @@ pub(crate) struct SceneGroup {
     lights: wgpu::Buffer,
     instances: wgpu::Buffer,
     instance_entries: wgpu::Buffer,
+    tlas: wgpu::Buffer,
 }
 
 impl SceneGroup {
     /// `@group(0)`.
     pub const GROUP: u32 = 0;
     /// (WGSL name, binding).
-    pub const BINDINGS: [Binding; 6] = [
+    pub const BINDINGS: [Binding; 7] = [
         ("nodes", 0),
         ("triangles", 1),
         ("materials", 2),
         ("lights", 3),
         ("instances", 4),
         ("instance_entries", 5),
+        ("tlas", 6),
     ];
 
     pub fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
@@ -141,6 +143,7 @@ impl SceneGroup {
                 storage_entry(b[3].1, true, size_of_u64::<layout::AreaLight>()),
                 storage_entry(b[4].1, true, size_of_u64::<InstanceRecord>()),
                 storage_entry(b[5].1, true, size_of_u64::<InstanceEntry>()),
+                storage_entry(b[6].1, true, size_of_u64::<TlasNode>()),
             ],
         )
     }
@@ -155,6 +158,7 @@ impl SceneGroup {
             lights: storage_buffer(device, "lights", &scene.lights),
             instances: storage_buffer(device, "instances", &packed.records),
             instance_entries: storage_buffer(device, "instance entries", &packed.entries),
+            tlas: storage_buffer(device, "tlas", &packed.tlas),
         }
     }
 
@@ -171,6 +175,7 @@ impl SceneGroup {
                 (b[3].1, self.lights.as_entire_binding()),
                 (b[4].1, self.instances.as_entire_binding()),
                 (b[5].1, self.instance_entries.as_entire_binding()),
+                (b[6].1, self.tlas.as_entire_binding()),
             ],
         )
     }

@@ -8,7 +8,7 @@ use super::bindings::GROUPS;
 use super::pipelines::{SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y};
 use crate::layout::{
     CameraLookup, LightSet, RenderMode, WarpCode, LIGHT_HIT_BIT, MAX_WORKGROUP_INVOCATIONS, MISS,
-    NO_HIT_DISTANCE, STACK_SIZE,
+    NO_HIT_DISTANCE, STACK_SIZE, TLAS_INNER, TLAS_STATIC,
 };
 use crate::sampling::{DIM_LIGHT, DIM_PIXEL, DIM_TIME, R1_ALPHA, R2_ALPHA_X, R2_ALPHA_Y};
 
@@ -53,8 +53,10 @@ fn override_default(m: &Module, name: &str) -> Literal {
 #[test]
 fn shared_constants_have_one_value() {
     let m = module();
-    let u32s: [(&str, u32); 23] = [
+    let u32s: [(&str, u32); 25] = [
         ("MISS", MISS),
+        ("TLAS_INNER", TLAS_INNER),
+        ("TLAS_STATIC", TLAS_STATIC),
         ("LIGHT_HIT_BIT", LIGHT_HIT_BIT),
         ("STACK_SIZE", STACK_SIZE),
         ("MAX_WORKGROUP_INVOCATIONS", MAX_WORKGROUP_INVOCATIONS),

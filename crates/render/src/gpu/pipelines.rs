@@ -16,11 +16,12 @@ const _: () = assert!(WORKGROUP_X * WORKGROUP_Y <= MAX_WORKGROUP_INVOCATIONS);
 const _: () = assert!(TRACE_WORKGROUP <= MAX_WORKGROUP_INVOCATIONS);
 
 /// The WGSL source: the files of `shaders/`, concatenated in this order.
-pub const SHADER_SOURCE: [&str; 5] = [
+pub const SHADER_SOURCE: [&str; 6] = [
     include_str!("../../../../shaders/common.wgsl"),
     include_str!("../../../../shaders/sampling.wgsl"),
     include_str!("../../../../shaders/camera.wgsl"),
     include_str!("../../../../shaders/traverse.wgsl"),
+    include_str!("../../../../shaders/instances.wgsl"),
     include_str!("../../../../shaders/shade.wgsl"),
 ];
 
