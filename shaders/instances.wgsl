@@ -3,25 +3,43 @@
 // The CWBVH traversal itself is traverse.wgsl's `traverse`. CPU twins: crates/render/src/
 // tlas.rs (the walk), instance.rs (the matrices), cpu.rs (closest_hit, any_hit, surface).
 
-// The instance's matrices at warped shutter fraction x: `nearest` takes entry
-// floor(x·(N−1) + ½); `linear` blends the two neighbours element-wise and inverts the
-// blend (affine_inverse). CPU twin: crates/render/src/instance.rs Instance::at.
-fn instance_at(inst: InstanceRecord, x_in: f32) -> InstanceEntry {
+// Where warped shutter fraction x falls in the instance's table: (entry, weight of the
+// next entry). `nearest` takes entry floor(x·(N−1) + ½) with weight 0; `linear` the
+// entry below and the fraction to the next. CPU twin: crates/render/src/instance.rs
+// Instance::at.
+fn table_position(inst: InstanceRecord, x_in: f32) -> vec2<f32> {
     let n = inst.entry_count;
     if n == 1u {
-        return instance_entries[inst.entry_base];
+        return vec2<f32>(0.0, 0.0);
     }
     let scaled = clamp(x_in, 0.0, 1.0) * f32(n - 1u);
     if inst.lookup == LOOKUP_LINEAR {
         let i0 = min(u32(floor(scaled)), n - 2u);
-        let w = scaled - f32(i0);
-        let a = instance_entries[inst.entry_base + i0].world_from_object;
-        let b = instance_entries[inst.entry_base + i0 + 1u].world_from_object;
-        let m = a * (1.0 - w) + b * w;
-        return InstanceEntry(m, affine_inverse(m));
+        return vec2<f32>(f32(i0), scaled - f32(i0));
     }
-    let i = min(u32(floor(scaled + 0.5)), n - 1u);
-    return instance_entries[inst.entry_base + i];
+    return vec2<f32>(f32(min(u32(floor(scaled + 0.5)), n - 1u)), 0.0);
+}
+
+// world_from_object at warped shutter fraction x: the entry (`nearest`) or the
+// element-wise blend of the two neighbours (`linear`). Each caller reads only the
+// matrix it needs: loading a whole InstanceEntry (both matrices) for one of them was
+// part of the instance path's fixed cost on llvmpipe (the bench's objects section).
+fn world_from_object_at(inst: InstanceRecord, x: f32) -> mat4x4<f32> {
+    let p = table_position(inst, x);
+    let i = inst.entry_base + u32(p.x);
+    if inst.entry_count == 1u || inst.lookup != LOOKUP_LINEAR {
+        return instance_entries[i].world_from_object;
+    }
+    return instance_entries[i].world_from_object * (1.0 - p.y) + instance_entries[i + 1u].world_from_object * p.y;
+}
+
+// object_from_world at warped shutter fraction x: the entry's inverse (taken in f64 on the
+// host, `nearest`), or the blend's inverse (affine_inverse, `linear`).
+fn object_from_world_at(inst: InstanceRecord, x: f32) -> mat4x4<f32> {
+    if inst.entry_count == 1u || inst.lookup != LOOKUP_LINEAR {
+        return instance_entries[inst.entry_base + u32(table_position(inst, x).x)].object_from_world;
+    }
+    return affine_inverse(world_from_object_at(inst, x));
 }
 
 // The inverse of an affine matrix by cofactors: rows (c1 × c2, c2 × c0, c0 × c1)/det of
@@ -99,7 +117,7 @@ fn trace_scene(ray: TraversalRay, tmax: f32, any_hit: bool, time: f32) -> Hit {
         var slot_base = 0u;
         if leaf != TLAS_STATIC {
             let inst = instances[leaf];
-            let m = instance_at(inst, time).object_from_world;
+            let m = object_from_world_at(inst, time);
             level_ray = make_traversal_ray((m * vec4<f32>(ray.origin, 1.0)).xyz, (m * vec4<f32>(ray.direction, 0.0)).xyz);
             node_base = inst.node_base;
             triangle_base = inst.triangle_base;
@@ -141,7 +159,7 @@ fn surface_at(primitive: u32, time: f32) -> Surface {
         }
         let inst = instances[lo];
         let tri = triangles[inst.triangle_base + primitive - inst.slot_base];
-        let m = instance_at(inst, time).world_from_object;
+        let m = world_from_object_at(inst, time);
         let e1 = (m * vec4<f32>(tri.e1, 0.0)).xyz;
         let e2 = (m * vec4<f32>(tri.e2, 0.0)).xyz;
         return Surface(inst.material, cross(e1, e2));

@@ -11,8 +11,8 @@
 //!    (where an affine error is largest over the box) at many times off the bound's
 //!    samples, converted to pixels with the same budget ([`CameraDesc::object_budget`]).
 //! 2. **Instancing** (GPU and CPU reference): 1, 10 and 100 bunnies, each moving in its own
-//!    small straight line (one object-space tree shared, a box each, tested in a linear
-//!    list), against the same copies placed at their opening position and merged into
+//!    small straight line (one object-space tree shared, a box each, under the top level
+//!    over the boxes), against the same copies placed at their opening position and merged into
 //!    the static tree; primary rays per second, interleaved rounds, best of each.
 //! 3. **Motion bounds** (GPU and CPU reference): one large bunny static (in the world
 //!    tree), at rest as an instance (moving by 1e-6: the instance path's own cost),

@@ -181,10 +181,12 @@ fn instancing_table(md: &mut String, rows: &[ObjectCostRow]) {
                 first.2,
                 first.0,
                 if dominated {
-                    "the linear list of instance boxes (every ray tests every box, and traverses each one it meets) dominates; \
-                     a top-level tree over the instance boxes is the fix (not built yet)."
+                    "the cost still grows with the count: each instance a ray meets is one more traversal (the top level \
+                     over the instance boxes, then that instance's own tree, with its ray transformed), where the static \
+                     copies share one tree."
                 } else {
-                    "the linear list of instance boxes does not dominate at this count."
+                    "the top level over the instance boxes keeps the cost from growing with the count (a ray tests about \
+                     log₂ N boxes, not N)."
                 }
             );
         }
@@ -220,6 +222,19 @@ fn bounds_table(md: &mut String, rows: &[ObjectCostRow]) {
     ]);
     md.push_str(&md_table(&header, &out));
 }
+
+/// What the `at rest` row measures and what was found about it (issue 10).
+const FIXED_COST: &str = "\nThe `at rest` row is the instance path's fixed cost on the GPU (the same triangles, the same box). \
+Before the top level it was 0.45× the static rate here (the committed run of 2026-12-15 09:46 UTC, commit 0391948). \
+Found by disabling one part at a time in a temporary shader override and timing the two rows side by side, it had \
+three parts, largest first: (1) the level loop: every ray traversed the static tree (one empty root node when \
+the scene has no static triangles) and then the instance through a loop around the one `traverse` call site, \
+which llvmpipe compiles into a slower traversal than the static kernel's single call; (2) the hit's surface: \
+`surface_at` scanned every instance record and looked the table up again, loading both matrices of an entry to \
+use one; (3) the table lookup and the ray's transform into object space, about a tenth. Fixed: the static \
+tree is a leaf of the top level only when it has triangles; `surface_at` finds the instance by binary search and \
+reads only world_from_object (the walk reads only object_from_world). Left: (3), which is the price of moving \
+at all, and the kernel's larger code.\n";
 
 /// The failures of the section's parts, each with why.
 pub(crate) fn failures(o: &ObjectResults) -> Vec<String> {
@@ -261,7 +276,7 @@ pub(crate) fn markdown(o: &ObjectResults, dev: &str) -> String {
         "\n### The cost of instancing and of motion bounds\n\nPrimary rays, {}×{}×{} spp, on the GPU ({dev}) and the CPU reference ({} threads), \
          the cases interleaved round after round, best frame of each; ratios within one run (the CPU reference's wall time is seen in 20 ms steps by its progress loop). Instancing: the bunny (3674 triangles) \
          as 1, 10 and 100 copies on a grid, each moving in its own straight line by a tenth of its cell (one shared object-space \
-         tree, a box each, tested in a linear list), against the same copies at their opening position merged into the static \
+         tree, a box each, under a top level: a median-split binary tree over the boxes, walked without a stack), against the same copies at their opening position merged into the static \
          tree. Motion bounds: one large bunny static (in the world tree), at rest as an instance (moving by 1e-6: the instance path's own cost with the static box), translating by 0.5, and spinning 360° in four keys (its box is the swept \
          box: the union of the object's box over its table's entries, as the tracer tests it). Figures in `objects_cost.csv`.\n",
         f.width,
@@ -280,6 +295,7 @@ pub(crate) fn markdown(o: &ObjectResults, dev: &str) -> String {
             instancing_table(&mut md, rows);
             md.push('\n');
             bounds_table(&mut md, rows);
+            md.push_str(FIXED_COST);
         }
     }
     md
