@@ -6,7 +6,9 @@ mod gpu_common;
 mod moving_common;
 
 use gpu_common::{assert_images_close, gpu, render_cpu, render_gpu, same_primitive_fraction};
-use moving_common::{check_ray_list, oracle, ray_list, scene, tracking_shot, STILL, THREE_MOVERS};
+use moving_common::{
+    card_grid, check_ray_list, oracle, ray_list, scene, tracking_shot, STILL, THREE_MOVERS,
+};
 use shutter_render::{FrameCamera, Scene};
 
 /// The GPU's sample-0 hits equal the oracle's for ≥ 99.9% of the pixels on a scene with
@@ -19,6 +21,20 @@ fn gpu_primary_hits_match_a_brute_force_oracle_at_each_rays_time() {
     let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
     let image = render_gpu(&scene, &camera, s);
     oracle(&desc, &scene, &camera, &image, 3 * 992).check("GPU");
+}
+
+/// Forty moving cards over a static floor (a top level with inner nodes six deep, the
+/// static tree its first leaf): the GPU's sample-0 hits equal the brute-force oracle's
+/// for ≥ 99.9% of the pixels.
+#[test]
+fn gpu_hits_through_a_deep_top_level_match_the_oracle() {
+    let desc = scene(&card_grid());
+    let s = &desc.image;
+    let scene = Scene::load(&desc).unwrap();
+    assert_eq!(scene.instance_count(), 40);
+    let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
+    let image = render_gpu(&scene, &camera, s);
+    oracle(&desc, &scene, &camera, &image, 80).check("GPU");
 }
 
 /// The GPU's ray list, like `trace_rays_cpu`, places moving meshes at the shutter's

@@ -4,7 +4,9 @@
 
 mod moving_common;
 
-use moving_common::{check_ray_list, oracle, ray_list, scene, tracking_shot, STILL, THREE_MOVERS};
+use moving_common::{
+    card_grid, check_ray_list, oracle, ray_list, scene, tracking_shot, STILL, THREE_MOVERS,
+};
 use shutter_render::trace_rays_cpu;
 use shutter_render::{render_cpu, FrameCamera, Image, RenderJob, Scene};
 
@@ -22,6 +24,21 @@ fn primary_hits_match_a_brute_force_oracle_at_each_rays_time() {
     let job = RenderJob::new(&scene, &camera, s).unwrap();
     let image = render_cpu(&job, &mut |_, _| {});
     oracle(&desc, &scene, &camera, &image, 3 * 992).check("CPU");
+}
+
+/// Forty moving cards over a static floor, through a top level with inner nodes six deep
+/// (the static tree its first leaf): the same input triangle as the brute-force oracle for
+/// ≥ 99.9% of the pixels.
+#[test]
+fn hits_through_a_deep_top_level_match_the_oracle() {
+    let desc = scene(&card_grid());
+    let s = &desc.image;
+    let scene = Scene::load(&desc).unwrap();
+    assert_eq!(scene.instance_count(), 40);
+    let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
+    let job = RenderJob::new(&scene, &camera, s).unwrap();
+    let image = render_cpu(&job, &mut |_, _| {});
+    oracle(&desc, &scene, &camera, &image, 80).check("CPU");
 }
 
 /// The ray list carries no time: `trace_rays_cpu` places every moving mesh at the

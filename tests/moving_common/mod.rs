@@ -95,6 +95,50 @@ irradiance = [2.0, 2.0, 2.0]
 radiance = [0.3, 0.4, 0.5]
 "#;
 
+/// A still camera looking down on 40 small cards (floor.obj's quad, 2 triangles each) on
+/// an 8 × 5 grid, every card moving in its own direction by a third of its cell, every
+/// third one also turning 90° about y, over a static floor: the top level over 40 boxes
+/// has inner nodes six deep. Neighbours can overlap as they move, so each card has its own
+/// height (0.02 apart): no exact ties, whose winner depends on the order of the search
+/// (the oracle's is input order, the tracers' the top level's walk). The movers'
+/// triangles are inputs 0..80.
+pub fn card_grid() -> String {
+    let mut text = String::from(
+        r#"
+[image]
+width = 96
+height = 64
+spp = 1
+[camera]
+shutter = [0.0, 1.0]
+[[camera.keys]]
+time = 0.0
+eye = [0.0, 9.0, 0.0]
+look = [0.0, 0.0, 0.0]
+up = [0.0, 0.0, -1.0]
+fov = 45.0
+"#,
+    );
+    for i in 0..40 {
+        let (c, r) = (f64::from(i % 8), f64::from(i / 8));
+        let (x, z) = ((c - 3.5) * 1.2, (r - 2.0) * 1.2);
+        let a = 2.4 * f64::from(i);
+        let (dx, dz) = (0.4 * a.cos(), 0.4 * a.sin());
+        let turn = if i % 3 == 0 { 90.0 } else { 0.0 };
+        let y = 0.02 * f64::from(i);
+        let key = |time: f64, degrees: f64, x: f64, z: f64| {
+            format!(
+                "[[mesh.keys]]\ntime = {time:?}\nscale = [0.4, 1.0, 0.4]\nrotate = {{ axis = [0.0, 1.0, 0.0], degrees = {degrees:?} }}\ntranslate = [{x:?}, {y:?}, {z:?}]\n"
+            )
+        };
+        text += "[[mesh]]\npath = \"MESHES/floor.obj\"\n";
+        text += &key(0.0, 0.0, x, z);
+        text += &key(1.0, turn, x + dx, z + dz);
+    }
+    text += "[[mesh]]\npath = \"MESHES/floor.obj\"\nscale = [8.0, 1.0, 6.0]\ntranslate = [0.0, -2.0, 0.0]\n[sky]\nradiance = [0.3, 0.4, 0.5]\n";
+    text
+}
+
 /// Möller–Trumbore in f64: t if 0 < t < tmax.
 pub fn intersect(o: DVec3, d: DVec3, t: &[DVec3; 3], tmax: f64) -> Option<f64> {
     let (e1, e2) = (t[1] - t[0], t[2] - t[0]);

@@ -172,8 +172,8 @@ fn instancing_table(md: &mut String, rows: &[ObjectCostRow]) {
             let dominated = last.1 > 2.0 * first.1 || last.2 > 2.0 * first.2;
             let _ = writeln!(
                 md,
-                "\nAt {} instances the moving scene is {:.1}× slower than the same triangles static on the GPU ({:.1}× on the CPU), \
-                 against {:.1}× ({:.1}×) at {}: {}",
+                "\nAt {} instances the moving scene takes {:.2}× the time of the same triangles static on the GPU ({:.2}× on the CPU), \
+                 against {:.2}× ({:.2}×) at {}: {}",
                 last.0,
                 last.1,
                 last.2,
