@@ -13,7 +13,7 @@ use crate::layout::{
     self, CameraEntry, CameraParams, ExactKey, FrameParams, PassParams, TraceHit, TraceRay,
     Triangle,
 };
-use crate::layout::{InstanceEntry, InstanceRecord, TRIANGLE_BINDINGS, TRIANGLE_CHUNK};
+use crate::layout::{InstanceEntry, InstanceRecord, TlasNode, TRIANGLE_BINDINGS, TRIANGLE_CHUNK};
 use crate::scene::Scene;
 use crate::twin::CameraTwin;
 
@@ -116,13 +116,14 @@ pub(crate) struct SceneGroup {
     lights: wgpu::Buffer,
     instances: wgpu::Buffer,
     instance_entries: wgpu::Buffer,
+    tlas: wgpu::Buffer,
 }
 
 impl SceneGroup {
     /// `@group(0)`.
     pub const GROUP: u32 = 0;
     /// (WGSL name, binding).
-    pub const BINDINGS: [Binding; 9] = [
+    pub const BINDINGS: [Binding; 10] = [
         ("nodes", 0),
         ("triangles", 1),
         ("materials", 2),
@@ -132,6 +133,7 @@ impl SceneGroup {
         ("triangles_1", 6),
         ("triangles_2", 7),
         ("triangles_3", 8),
+        ("tlas", 9),
     ];
 
     pub fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
@@ -149,6 +151,7 @@ impl SceneGroup {
                 storage_entry(b[6].1, true, size_of_u64::<Triangle>()),
                 storage_entry(b[7].1, true, size_of_u64::<Triangle>()),
                 storage_entry(b[8].1, true, size_of_u64::<Triangle>()),
+                storage_entry(b[9].1, true, size_of_u64::<TlasNode>()),
             ],
         )
     }
@@ -173,6 +176,7 @@ impl SceneGroup {
             lights: storage_buffer(device, "lights", &scene.lights),
             instances: storage_buffer(device, "instances", &packed.records),
             instance_entries: storage_buffer(device, "instance entries", &packed.entries),
+            tlas: storage_buffer(device, "tlas", &packed.tlas),
         };
         Ok((group, split))
     }
@@ -193,6 +197,7 @@ impl SceneGroup {
                 (b[6].1, self.triangles[1].as_entire_binding()),
                 (b[7].1, self.triangles[2].as_entire_binding()),
                 (b[8].1, self.triangles[3].as_entire_binding()),
+                (b[9].1, self.tlas.as_entire_binding()),
             ],
         )
     }

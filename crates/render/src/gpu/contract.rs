@@ -8,7 +8,7 @@ use super::bindings::GROUPS;
 use super::pipelines::{Profile, SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y};
 use crate::layout::{
     CameraLookup, LightSet, RenderMode, WarpCode, LIGHT_HIT_BIT, MAX_WORKGROUP_INVOCATIONS, MISS,
-    NO_HIT_DISTANCE, STACK_SIZE, TRIANGLE_CHUNK, TRIANGLE_CHUNK_BITS,
+    NO_HIT_DISTANCE, STACK_SIZE, TLAS_INNER, TLAS_STATIC, TRIANGLE_CHUNK, TRIANGLE_CHUNK_BITS,
 };
 use crate::sampling::{DIM_LIGHT, DIM_PIXEL, DIM_TIME, R1_ALPHA, R2_ALPHA_X, R2_ALPHA_Y};
 
@@ -53,12 +53,14 @@ fn override_default(m: &Module, name: &str) -> Literal {
 #[test]
 fn shared_constants_have_one_value() {
     let m = module();
-    let u32s: [(&str, u32); 27] = [
+    let u32s: [(&str, u32); 29] = [
         ("TRIANGLE_CHUNK_BITS", TRIANGLE_CHUNK_BITS),
         ("TRIANGLE_CHUNK", TRIANGLE_CHUNK),
         ("PROFILE_NO_SHADOW_TRACE", Profile::NoShadowTrace as u32),
         ("PROFILE_NO_TRACE", Profile::NoTrace as u32),
         ("MISS", MISS),
+        ("TLAS_INNER", TLAS_INNER),
+        ("TLAS_STATIC", TLAS_STATIC),
         ("LIGHT_HIT_BIT", LIGHT_HIT_BIT),
         ("STACK_SIZE", STACK_SIZE),
         ("MAX_WORKGROUP_INVOCATIONS", MAX_WORKGROUP_INVOCATIONS),
