@@ -238,7 +238,7 @@ const TLAS_STATIC: u32 = 0xfffffffeu;
 @group(0) @binding(3) var<storage, read> lights: array<AreaLight>;
 @group(0) @binding(4) var<storage, read> instances: array<InstanceRecord>;
 @group(0) @binding(5) var<storage, read> instance_entries: array<InstanceEntry>;
-@group(0) @binding(6) var<storage, read> tlas: array<TlasNode>;
+@group(0) @binding(9) var<storage, read> tlas: array<TlasNode>;
 // Frame: camera and settings.
 @group(1) @binding(0) var<uniform> frame: FrameParams;
 @group(1) @binding(1) var<uniform> camera: CameraParams;
