@@ -5,9 +5,9 @@
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
-use glam::{Vec3, Vec3A};
+use glam::{UVec2, Vec3, Vec3A};
 use obvhs::cwbvh::CwBvh;
-use obvhs::ray::{Ray, RayHit};
+use obvhs::ray::Ray;
 use rayon::prelude::*;
 
 use crate::error::RenderError;
@@ -59,6 +59,7 @@ fn clean_direction(d: Vec3) -> Vec3 {
 }
 
 /// The obvhs ray of a query, as make_traversal_ray builds it; `None` for an empty tree.
+#[inline(always)]
 fn traversal_ray(bvh: &CwBvh, origin: Vec3, direction: Vec3, tmax: f32) -> Option<Ray> {
     if bvh.nodes.is_empty() {
         return None;
@@ -67,7 +68,10 @@ fn traversal_ray(bvh: &CwBvh, origin: Vec3, direction: Vec3, tmax: f32) -> Optio
     Some(Ray::new(Vec3A::from(origin), Vec3A::from(d), 0.0, tmax))
 }
 
-/// Closest hit in one tree: (t, slot) or (tmax, MISS).
+/// Closest hit in one tree: (t, slot) or (tmax, MISS). obvhs's `traverse!` written out
+/// here (what `CwBvh::ray_traverse` does, step for step) so that it is inlined into
+/// each [`row_tracer`] variant instead of being one baseline-compiled function.
+#[inline(always)]
 fn closest_in(
     bvh: &CwBvh,
     tris: &[Triangle],
@@ -75,49 +79,69 @@ fn closest_in(
     direction: Vec3,
     tmax: f32,
 ) -> (f32, u32) {
-    let Some(ray) = traversal_ray(bvh, origin, direction, tmax) else {
+    let Some(mut ray) = traversal_ray(bvh, origin, direction, tmax) else {
         return (tmax, MISS);
     };
-    let mut hit = RayHit::none();
-    hit.t = tmax;
-    let found = bvh.ray_traverse(ray, &mut hit, |r, id| {
-        intersect_triangle(
-            &tris[id],
-            Vec3::from(r.origin),
-            Vec3::from(r.direction),
-            r.tmax,
-        )
-    });
-    if found && hit.primitive_id != u32::MAX {
-        (hit.t, hit.primitive_id)
-    } else {
-        (tmax, MISS)
-    }
+    let mut best = (tmax, MISS);
+    let mut state = bvh.new_traversal(ray.direction);
+    let mut node;
+    obvhs::traverse!(
+        bvh,
+        node,
+        state,
+        node.intersect_ray(&ray, state.oct_inv4),
+        {
+            let t = intersect_triangle(
+                &tris[state.primitive_id as usize],
+                Vec3::from(ray.origin),
+                Vec3::from(ray.direction),
+                ray.tmax,
+            );
+            if t < ray.tmax {
+                best = (t, state.primitive_id);
+                ray.tmax = t;
+            }
+        }
+    );
+    best
 }
 
-/// Any hit before tmax in one tree.
+/// Any hit before tmax in one tree: the first hit the traversal finds ends it (what
+/// `CwBvh::ray_traverse_miss` does, written out like [`closest_in`]).
+#[inline(always)]
 fn any_in(bvh: &CwBvh, tris: &[Triangle], origin: Vec3, direction: Vec3, tmax: f32) -> (f32, u32) {
     let Some(ray) = traversal_ray(bvh, origin, direction, tmax) else {
         return (tmax, MISS);
     };
     let mut result = (tmax, MISS);
-    bvh.ray_traverse_miss(ray, |r, id| {
-        let t = intersect_triangle(
-            &tris[id],
-            Vec3::from(r.origin),
-            Vec3::from(r.direction),
-            r.tmax,
+    let mut state = bvh.new_traversal(ray.direction);
+    let mut node;
+    'search: {
+        obvhs::traverse!(
+            bvh,
+            node,
+            state,
+            node.intersect_ray(&ray, state.oct_inv4),
+            {
+                let t = intersect_triangle(
+                    &tris[state.primitive_id as usize],
+                    Vec3::from(ray.origin),
+                    Vec3::from(ray.direction),
+                    ray.tmax,
+                );
+                if t < ray.tmax {
+                    result = (t, state.primitive_id);
+                    break 'search;
+                }
+            }
         );
-        if t < r.tmax {
-            result = (t, id as u32);
-        }
-        t
-    });
+    }
     result
 }
 
 /// The ray in `inst`'s object space at shutter fraction `time` ([`crate::instance`]):
 /// origin and direction by object_from_world, not renormalised.
+#[inline(always)]
 fn object_ray(inst: &Instance, origin: Vec3, direction: Vec3, time: f32) -> (Vec3, Vec3) {
     let (_, object_from_world) = inst.at(time);
     (
@@ -128,6 +152,7 @@ fn object_ray(inst: &Instance, origin: Vec3, direction: Vec3, time: f32) -> (Vec
 
 /// Closest hit at shutter fraction `time`: (t, slot) or (tmax, MISS). The static tree
 /// first, then every moving instance the ray's box test admits.
+#[inline(always)]
 pub(crate) fn closest_hit(
     scene: &Scene,
     origin: Vec3,
@@ -151,6 +176,7 @@ pub(crate) fn closest_hit(
 }
 
 /// Any hit before tmax at shutter fraction `time`.
+#[inline(always)]
 pub(crate) fn any_hit(
     scene: &Scene,
     origin: Vec3,
@@ -178,6 +204,7 @@ pub(crate) fn any_hit(
 
 /// The material index and the (unnormalised) world-space geometric normal of the
 /// triangle in `slot`, at shutter fraction `time` for a moving instance.
+#[inline(always)]
 fn surface(scene: &Scene, slot: u32, time: f32) -> (u32, Vec3) {
     if let Some(tri) = scene.triangles.get(slot as usize) {
         return (
@@ -193,6 +220,7 @@ fn surface(scene: &Scene, slot: u32, time: f32) -> (u32, Vec3) {
     (inst.material, e1.cross(e2))
 }
 
+#[inline(always)]
 fn intersect_light(l: &AreaLight, origin: Vec3, d: Vec3, tmax: f32) -> f32 {
     let n = Vec3::from_slice(&l.normal[..3]);
     let denom = n.dot(d);
@@ -232,6 +260,7 @@ pub(crate) struct SampleRay {
 }
 
 /// radiance of shade.wgsl: (rgb, t, primitive slot). Shadow rays share the ray's time.
+#[inline(always)]
 pub(crate) fn radiance(
     scene: &Scene,
     mode: RenderMode,
@@ -304,6 +333,7 @@ pub(crate) fn radiance(
 }
 
 /// One pixel sample, as the `render` kernel computes it.
+#[inline(always)]
 fn pixel_sample(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32, s: u32) -> ([f32; 3], f32, u32) {
     let settings = job.settings();
     let pixel = y.wrapping_mul(settings.width).wrapping_add(x);
@@ -333,6 +363,7 @@ fn pixel_sample(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32, s: u32) -> ([
 
 /// One pixel: (sum of the samples' rgb, sample 0's distance, sample 0's BVH slot). The
 /// samples are summed in index order, as the GPU accumulates them.
+#[inline(always)]
 fn pixel(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32) -> ([f32; 3], f32, u32) {
     let mut sum = [0.0f32; 3];
     let (mut depth, mut primitive) = (f32::INFINITY, MISS);
@@ -349,6 +380,55 @@ fn pixel(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32) -> ([f32; 3], f32, u
     (sum, depth, primitive)
 }
 
+/// One pixel of an image row: [`pixel`]'s (rgb sum, depth, slot).
+type RowPixel = ([f32; 3], f32, u32);
+
+/// Traces image row `y` into `row`, pixel by pixel. Inlined into each of
+/// [`row_tracer`]'s variants so that the whole path below it (camera, traversal,
+/// shading) is compiled for that variant's instruction set.
+#[inline(always)]
+fn trace_row(job: &RenderJob, cam: &CameraTwin, y: u32, row: &mut [RowPixel]) {
+    for (x, out) in row.iter_mut().enumerate() {
+        *out = pixel(job, cam, x as u32, y);
+    }
+}
+
+/// [`trace_row`] compiled for x86-64-v3 (AVX2, FMA, BMI, LZCNT, POPCNT): the CWBVH
+/// traversal's `count_ones` and `leading_zeros` become single instructions and the
+/// SSE code gets VEX three-operand forms. The arithmetic is the same IEEE operations
+/// in the same order (Rust never contracts a multiply and an add into an FMA), so
+/// every pixel is bit-identical to the baseline build's.
+///
+/// # Safety
+/// The CPU must support those features ([`row_tracer`] checks at run time).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx,avx2,fma,bmi1,bmi2,lzcnt,popcnt")]
+unsafe fn trace_row_x86_64_v3(job: &RenderJob, cam: &CameraTwin, y: u32, row: &mut [RowPixel]) {
+    trace_row(job, cam, y, row);
+}
+
+/// The fastest [`trace_row`] this CPU runs (function multiversioning, chosen once a
+/// render).
+fn row_tracer() -> fn(&RenderJob, &CameraTwin, u32, &mut [RowPixel]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+            && std::arch::is_x86_feature_detected!("bmi1")
+            && std::arch::is_x86_feature_detected!("bmi2")
+            && std::arch::is_x86_feature_detected!("lzcnt")
+            && std::arch::is_x86_feature_detected!("popcnt")
+        {
+            return |job, cam, y, row| {
+                // SAFETY: the features trace_row_x86_64_v3 is compiled for were
+                // detected on this CPU just above.
+                unsafe { trace_row_x86_64_v3(job, cam, y, row) }
+            };
+        }
+    }
+    |job, cam, y, row| trace_row(job, cam, y, row)
+}
+
 /// Render on the CPU: the oracle of the GPU path, and its fallback without an adapter.
 /// Rows are traced in parallel on rayon's pool; a panicking row fails the render (it is
 /// re-raised here) instead of leaving the progress loop waiting.
@@ -363,10 +443,9 @@ pub fn render_cpu(job: &RenderJob, progress: &mut dyn FnMut(u64, u64)) -> Image 
     let mut pixels = vec![([0.0f32; 3], f32::INFINITY, MISS); w * h];
     std::thread::scope(|scope| {
         let worker = scope.spawn(|| {
+            let trace = row_tracer();
             pixels.par_chunks_mut(w).enumerate().for_each(|(y, row)| {
-                for (x, out) in row.iter_mut().enumerate() {
-                    *out = pixel(job, &cam, x as u32, y as u32);
-                }
+                trace(job, &cam, y as u32, row);
                 done.fetch_add(w as u64 * u64::from(settings.spp), Ordering::Relaxed);
             });
         });
@@ -488,5 +567,98 @@ mod tests {
             .recv_timeout(Duration::from_secs(60))
             .expect("render_cpu hung after a worker panicked");
         assert!(panicked, "the lost materials should have panicked");
+    }
+
+    /// Both of [`row_tracer`]'s variants give the same bits on every pixel (the
+    /// x86-64-v3 build may not reorder or fuse the baseline's arithmetic): 3,000
+    /// scattered triangles (a tree several levels deep), an area light and a sun, so
+    /// camera, closest-hit and shadow traversal and shading all run in both.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_x86_64_v3_row_tracer_is_bit_identical_to_the_baseline() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            panic!("this test needs an x86-64-v3 CPU to run the variant it checks");
+        }
+        let mut seed = 12345u64;
+        let mut rnd = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 40) as f64 / (1u64 << 24) as f64
+        };
+        let mut tris = Vec::new();
+        for _ in 0..3000 {
+            let c = DVec3::new(rnd() * 4.0 - 2.0, rnd() * 4.0 - 2.0, -2.0 - rnd() * 4.0);
+            let mut v = || c + DVec3::new(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5) * 0.6;
+            tris.push([v(), v(), v()]);
+        }
+        let mats: Vec<u32> = (0..tris.len() as u32).map(|i| i % 2).collect();
+        let m = [
+            Material {
+                albedo: DVec3::new(0.7, 0.5, 0.3),
+                emission: DVec3::ZERO,
+            },
+            Material {
+                albedo: DVec3::new(0.2, 0.6, 0.9),
+                emission: DVec3::ZERO,
+            },
+        ];
+        let lighting = Lighting {
+            sun: Some(shutter_core::scene::Sun {
+                direction: DVec3::new(0.3, 1.0, 0.5).normalize(),
+                irradiance: DVec3::splat(2.0),
+            }),
+            area_lights: vec![shutter_core::scene::AreaLight {
+                corner: DVec3::new(-1.0, 3.0, -4.0),
+                edge_u: DVec3::new(2.0, 0.0, 0.0),
+                edge_v: DVec3::new(0.0, 0.0, 2.0),
+                emission: DVec3::new(5.0, 4.0, 3.0),
+            }],
+            sky: DVec3::splat(0.1),
+        };
+        let scene = Scene::from_triangles(&tris, &mats, &m, &lighting, DVec3::ZERO).unwrap();
+        let k0 = Key::look_at(
+            0.0,
+            DVec3::new(0.0, 0.5, 1.0),
+            DVec3::new(0.0, 0.0, -4.0),
+            DVec3::Y,
+            60.0,
+        );
+        let k1 = Key::look_at(
+            1.0,
+            DVec3::new(0.4, 0.5, 1.0),
+            DVec3::new(0.4, 0.0, -4.0),
+            DVec3::Y,
+            60.0,
+        );
+        let path = CameraPath::new(Scheme::LookAtLerp, vec![k0, k1]).unwrap();
+        let desc = CameraDesc::new(path, Shutter::UNIT, TableSize::Auto, Lookup::Linear);
+        let (w, h) = (48, 32);
+        let camera = FrameCamera::new(&desc, w, h).unwrap();
+        let settings = ImageSettings {
+            width: w,
+            height: h,
+            spp: 4,
+            seed: 7,
+        };
+        let job = RenderJob::new(&scene, &camera, &settings).unwrap();
+        let cam = CameraTwin::new(job.camera(), scene.origin());
+        let bits = |p: &RowPixel| (p.0.map(f32::to_bits), p.1.to_bits(), p.2);
+        let mut lit = 0;
+        for y in 0..h {
+            let mut base = vec![([0.0f32; 3], 0.0f32, 0u32); w as usize];
+            let mut v3 = base.clone();
+            trace_row(&job, &cam, y, &mut base);
+            // SAFETY: avx2 was detected above; row_tracer checks the rest the same way.
+            unsafe { trace_row_x86_64_v3(&job, &cam, y, &mut v3) };
+            for (a, b) in base.iter().zip(&v3) {
+                assert_eq!(bits(a), bits(b), "row {y}");
+                lit += usize::from(a.2 != MISS && a.0[0] > 0.0);
+            }
+        }
+        assert!(
+            lit > 100,
+            "only {lit} lit pixels: the scene does not exercise shading"
+        );
     }
 }
