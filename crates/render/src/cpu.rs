@@ -17,7 +17,7 @@ use crate::job::RenderJob;
 use crate::layout::{AreaLight, RenderMode, TraceHit, TraceRay, Triangle, LIGHT_HIT_BIT, MISS};
 use crate::sampling::{sample_1d, sample_2d, DIM_LIGHT, DIM_PIXEL, DIM_TIME};
 use crate::scene::Scene;
-use crate::twin::CameraTwin;
+use crate::twin::{tan_half_fov, CameraTwin};
 
 /// intersect_triangle of traverse.wgsl (Möller–Trumbore): t if 0 < t < tmax, else ∞.
 #[inline]
@@ -332,18 +332,46 @@ pub(crate) fn radiance(
     (rgb.to_array(), t, primitive)
 }
 
+/// The last field of view's [`tan_half_fov`], by its bits: a pixel's samples mostly
+/// share them (a table's fov blend rounds back to the key's fov for ~99% of fractions),
+/// and `tanf` is a tenth of a camera ray's cost. Same input bits, same output bits.
+#[derive(Clone, Copy, Default)]
+struct TanMemo(Option<(u32, f32)>);
+
+impl TanMemo {
+    #[inline(always)]
+    fn get(&mut self, fov_deg: f32) -> f32 {
+        match self.0 {
+            Some((bits, tan)) if bits == fov_deg.to_bits() => tan,
+            _ => {
+                let tan = tan_half_fov(fov_deg);
+                self.0 = Some((fov_deg.to_bits(), tan));
+                tan
+            }
+        }
+    }
+}
+
 /// One pixel sample, as the `render` kernel computes it.
 #[inline(always)]
-fn pixel_sample(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32, s: u32) -> ([f32; 3], f32, u32) {
+fn pixel_sample(
+    job: &RenderJob,
+    cam: &CameraTwin,
+    tan: &mut TanMemo,
+    x: u32,
+    y: u32,
+    s: u32,
+) -> ([f32; 3], f32, u32) {
     let settings = job.settings();
     let pixel = y.wrapping_mul(settings.width).wrapping_add(x);
     let jitter = sample_2d(pixel, s, DIM_PIXEL, settings.seed);
     let u = sample_1d(pixel, s, DIM_TIME, settings.seed);
     let time = cam.row_fraction(y, cam.warp(u));
-    let c = cam.sample_row(u, y);
-    let ray = cam.generate_ray(
+    let (m, fov_deg) = cam.sample_row(u, y);
+    let ray = cam.generate_ray_tan(
         [x as f32 + jitter[0], y as f32 + jitter[1]],
-        c,
+        m,
+        tan.get(fov_deg),
         settings.width,
         settings.height,
     );
@@ -367,8 +395,9 @@ fn pixel_sample(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32, s: u32) -> ([
 fn pixel(job: &RenderJob, cam: &CameraTwin, x: u32, y: u32) -> ([f32; 3], f32, u32) {
     let mut sum = [0.0f32; 3];
     let (mut depth, mut primitive) = (f32::INFINITY, MISS);
+    let mut tan = TanMemo::default();
     for s in 0..job.settings().spp {
-        let (c, t, p) = pixel_sample(job, cam, x, y, s);
+        let (c, t, p) = pixel_sample(job, cam, &mut tan, x, y, s);
         if s == 0 {
             sum = c;
             depth = t;

@@ -325,7 +325,19 @@ impl CameraTwin {
         height: u32,
     ) -> CameraRay {
         let (m, fov_deg) = cam;
-        let tan_half = (fov_deg * (std::f32::consts::PI / 180.0) * 0.5).tan();
+        self.generate_ray_tan(raster, m, tan_half_fov(fov_deg), width, height)
+    }
+
+    /// [`CameraTwin::generate_ray`] with the camera's [`tan_half_fov`] already taken
+    /// (the CPU reference reuses it while consecutive samples share the fov's bits).
+    pub fn generate_ray_tan(
+        &self,
+        raster: [f32; 2],
+        m: Mat4,
+        tan_half: f32,
+        width: u32,
+        height: u32,
+    ) -> CameraRay {
         let ndc_x = (2.0 * raster[0] / width as f32 - 1.0) * tan_half * self.params.aspect;
         let ndc_y = (1.0 - 2.0 * raster[1] / height as f32) * tan_half;
         let d_camera = Vec3::new(ndc_x, ndc_y, -1.0).normalize();
@@ -335,6 +347,12 @@ impl CameraTwin {
             direction: d_world,
         }
     }
+}
+
+/// tan(fov / 2) of a vertical field of view in degrees, as `generate_ray` of
+/// camera.wgsl computes it.
+pub fn tan_half_fov(fov_deg: f32) -> f32 {
+    (fov_deg * (std::f32::consts::PI / 180.0) * 0.5).tan()
 }
 
 #[cfg(test)]
