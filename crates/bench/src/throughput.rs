@@ -7,7 +7,7 @@
 //! 3. Samples per second with direct lighting from one area light, a box of walls
 //!    around the dragon.
 //! 4. Where the lit kernel's time goes (`breakdown.rs`), on the lit box and on the peer
-//!    scene of `../shared/peers/` when it is there.
+//!    scene (`assets/peer/`) when its meshes are generated.
 //! 5. The camera lookup's cost: nearest, linear and exact against a static camera, as
 //!    a share of frame time.
 //!
@@ -486,71 +486,26 @@ pub fn run(g: &GpuBench, assets: &Path, cfg: &ThroughputConfig, md: &mut String)
         cfg.shade_rounds,
     )?;
     peer_breakdown(g, assets, cfg, md)?;
-    mitsuba(assets, cfg, md);
+    mitsuba(md);
     setup.lookup(md, &box_scene, &scene)
 }
 
-/// Mitsuba 3 on the peer scene (issue 13, goal 2): `../shared/peers/mitsuba/render.py`
-/// (`llvm_ad_rgb`, `path2`, the moving sensor) at the section's frame size, its own
-/// printout quoted, when Python can import mitsuba; otherwise a notice, never a figure.
-fn mitsuba(assets: &Path, cfg: &ThroughputConfig, md: &mut String) {
-    let dir = assets.join("../../shared/peers/mitsuba");
-    let _ = writeln!(md, "\n## Mitsuba 3 on the peer scene\n");
-    let importable = std::process::Command::new("python3")
-        .args(["-c", "import mitsuba"])
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !dir.join("render.py").exists() || !importable {
-        let _ = writeln!(
-            md,
-            "Not measured: Mitsuba 3 is not importable by `python3` here, or {} is absent (install: `pip install mitsuba==3.9.1 drjit==1.5.0` and Debian's `libllvm19`, see `../shared/peers/README.md`).",
-            dir.join("render.py").display()
-        );
-        return;
-    }
-    let (w, h) = (cfg.width.to_string(), cfg.height.to_string());
-    let args = [
-        "render.py",
-        "llvm_ad_rgb",
-        "--integ",
-        "path2",
-        "--camera",
-        "moving",
-    ];
-    let more = ["--spp", "16", "--reps", "3", "--w", &w, "--h", &h];
-    match std::process::Command::new("python3")
-        .args(args.iter().chain(&more))
-        .current_dir(&dir)
-        .output()
-    {
-        Ok(o) if o.status.success() => {
-            let _ = writeln!(
-                md,
-                "`python3 {} {}` (in {}), after Shutter's figures above in the same run:\n\n```\n{}```",
-                args.join(" "),
-                more.join(" "),
-                dir.display(),
-                String::from_utf8_lossy(&o.stdout)
-            );
-        }
-        Ok(o) => {
-            let _ = writeln!(
-                md,
-                "Not measured: render.py failed: {}",
-                String::from_utf8_lossy(&o.stderr).trim()
-            );
-        }
-        Err(e) => {
-            let _ = writeln!(md, "Not measured: python3 did not start: {e}");
-        }
-    }
+/// Mitsuba 3 on the peer scene (issue 13, goal 2) is measured by `scripts/peer-bench`,
+/// which renders Shutter's two paths and Mitsuba alternately in one run; this section
+/// says so rather than keeping a second copy of that comparison.
+fn mitsuba(md: &mut String) {
+    let _ = writeln!(
+        md,
+        "\n## Mitsuba 3 on the peer scene\n\nMeasured by `scripts/peer-bench` (Shutter's CPU reference, its GPU path and Mitsuba 3.9.1 `llvm_ad_rgb` in one run, alternating; a notice and no figure when Mitsuba is not installed), not by this section: see the README's comparison with Mitsuba."
+    );
 }
 
 /// Samples per pixel of the breakdown's frames.
 const BREAKDOWN_SPP: u32 = 4;
 
-/// The breakdown on the peer scene (`../shared/peers/peer.toml` beside the repository,
-/// issue 13) at the section's frame size, or a line saying it is absent.
+/// The breakdown on the peer scene (`assets/peer/peer.toml`, issue 13) at the section's
+/// frame size, or a line saying its meshes are not generated yet (`scripts/peer-bench`
+/// or `assets/peer/gen_scene.py` writes them into the git-ignored `assets/peer/scene/`).
 ///
 /// # Errors
 /// When the scene is present but does not load, or a render fails.
@@ -560,12 +515,13 @@ fn peer_breakdown(
     cfg: &ThroughputConfig,
     md: &mut String,
 ) -> Result<()> {
-    let file = assets.join("../../shared/peers/peer.toml");
-    if !file.exists() {
+    let file = assets.join("peer/peer.toml");
+    let meshes = assets.join("peer/scene/bumpy.obj");
+    if !meshes.exists() {
         let _ = writeln!(
             md,
-            "\n## Where the lit kernel's time goes: the peer scene\n\nNot measured: {} is absent.",
-            file.display()
+            "\n## Where the lit kernel's time goes: the peer scene\n\nNot measured: {} is absent (`cd assets/peer && python3 gen_scene.py scene`, or run `scripts/peer-bench` once).",
+            meshes.display()
         );
         return Ok(());
     }
@@ -574,7 +530,7 @@ fn peer_breakdown(
     let scene = Scene::load(&desc)?;
     let camera = FrameCamera::new(&desc.camera, cfg.width, cfg.height)?;
     let title =
-        "the peer scene (../shared/peers/peer.toml, 165k triangles, one area light, moving camera)";
+        "the peer scene (assets/peer/peer.toml, 165k triangles, one area light, moving camera)";
     let settings = ImageSettings {
         seed: desc.image.seed,
         ..cfg.settings(BREAKDOWN_SPP)
