@@ -351,11 +351,6 @@ impl Scene {
         !self.instances.is_empty()
     }
 
-    /// True when the scene traces shadow rays: it has an area light or a sun.
-    pub fn is_lit(&self) -> bool {
-        !self.lights.is_empty() || self.sun.is_some()
-    }
-
     /// The instance owning global slot `slot` (≥ the static triangles' count).
     pub(crate) fn instance_of(&self, slot: u32) -> &Instance {
         let k = self.instances.partition_point(|i| i.slot_base <= slot);
