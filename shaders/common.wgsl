@@ -201,9 +201,12 @@ struct InstanceRecord {
     slot_base: u32,
     material: u32,
     lookup: u32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    // The instance's window of warped shutter fraction x (layout.rs InstanceRecord): seen
+    // when window_start <= x < window_end (f32 max for the last window), its table
+    // indexed by (x - window_start) * window_scale.
+    window_start: f32,
+    window_end: f32,
+    window_scale: f32,
 }
 
 // One table entry of an instance: world_from_object relative to the render origin and

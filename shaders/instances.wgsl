@@ -3,16 +3,25 @@
 // The CWBVH traversal itself is traverse.wgsl's `traverse`. CPU twins: crates/render/src/
 // tlas.rs (the walk), instance.rs (the matrices), cpu.rs (closest_hit, any_hit, surface).
 
+// True when a ray at warped shutter fraction x sees the instance: x in its window
+// [window_start, window_end) (the last window's end is f32 max). CPU twin: instance.rs
+// Window::contains.
+fn in_window(inst: InstanceRecord, x: f32) -> bool {
+    return inst.window_start <= x && x < inst.window_end;
+}
+
 // Where warped shutter fraction x falls in the instance's table: (entry, weight of the
-// next entry). `nearest` takes entry floor(x·(N−1) + ½) with weight 0; `linear` the
-// entry below and the fraction to the next. CPU twin: crates/render/src/instance.rs
-// Instance::at.
+// next entry), at the window's local fraction (x − x0)·scale (x itself in a one-window
+// path: x0 = 0, scale 1). `nearest` takes entry floor(x·(N−1) + ½) with weight 0;
+// `linear` the entry below and the fraction to the next. CPU twin:
+// crates/render/src/instance.rs Instance::at.
 fn table_position(inst: InstanceRecord, x_in: f32) -> vec2<f32> {
     let n = inst.entry_count;
     if n == 1u {
         return vec2<f32>(0.0, 0.0);
     }
-    let scaled = clamp(x_in, 0.0, 1.0) * f32(n - 1u);
+    let local = (x_in - inst.window_start) * inst.window_scale;
+    let scaled = clamp(local, 0.0, 1.0) * f32(n - 1u);
     if inst.lookup == LOOKUP_LINEAR {
         let i0 = min(u32(floor(scaled)), n - 2u);
         return vec2<f32>(f32(i0), scaled - f32(i0));
@@ -93,11 +102,11 @@ fn next_leaf(at: ptr<function, u32>, ray: TraversalRay, tmax: f32) -> u32 {
 
 // The scene's closest (or any) hit at warped shutter fraction `time`: the top level's
 // leaves in its walk's order (the static tree first, when it has triangles), each
-// instance's ray in object space (origin and direction by object_from_world, not
-// renormalised, so t carries over). A leaf's hit replaces the best only when strictly
-// nearer (traverse's tmax is the best t), so exact ties keep the earlier leaf's. Each
-// kernel has one live call site of `traverse` (see radiance): the override keeps one of
-// the two. Primitive: the global slot.
+// instance whose window holds `time`, its ray in object space (origin and direction by
+// object_from_world, not renormalised, so t carries over). A leaf's hit replaces the
+// best only when strictly nearer (traverse's tmax is the best t), so exact ties keep the
+// earlier leaf's. Each kernel has one live call site of `traverse` (see radiance): the
+// override keeps one of the two. Primitive: the global slot.
 fn trace_scene(ray: TraversalRay, tmax: f32, any_hit: bool, time: f32) -> Hit {
     if SCENE_INSTANCES == 0u {
         // The static kernel: the override folds the walk below away, so this is its only
@@ -117,6 +126,10 @@ fn trace_scene(ray: TraversalRay, tmax: f32, any_hit: bool, time: f32) -> Hit {
         var slot_base = 0u;
         if leaf != TLAS_STATIC {
             let inst = instances[leaf];
+            if !in_window(inst, time) {
+                // Another window of the same mesh holds this time.
+                continue;
+            }
             let m = object_from_world_at(inst, time);
             level_ray = make_traversal_ray((m * vec4<f32>(ray.origin, 1.0)).xyz, (m * vec4<f32>(ray.direction, 0.0)).xyz);
             node_base = inst.node_base;

@@ -176,6 +176,6 @@ probe_struct!(exact_key_layout, ExactKey, [m: "m4", rotation: "v4", time: "f", f
 probe_struct!(pass_params_layout, PassParams, [tile_x: "u", tile_y: "u", tile_width: "u", tile_height: "u", sample_index: "u", sample_count: "u", _pad1: "u", _pad2: "u"]);
 probe_struct!(trace_ray_layout, TraceRay, [origin: "v3", tmax: "f", direction: "v3", any_hit: "u"]);
 probe_struct!(trace_hit_layout, TraceHit, [primitive: "u", t: "f", _pad0: "u", _pad1: "u"]);
-probe_struct!(instance_record_layout, InstanceRecord, [bounds_min: "v3", entry_base: "u", bounds_max: "v3", entry_count: "u", node_base: "u", triangle_base: "u", slot_base: "u", material: "u", lookup: "u", _pad0: "u", _pad1: "u", _pad2: "u"]);
+probe_struct!(instance_record_layout, InstanceRecord, [bounds_min: "v3", entry_base: "u", bounds_max: "v3", entry_count: "u", node_base: "u", triangle_base: "u", slot_base: "u", material: "u", lookup: "u", window_start: "f", window_end: "f", window_scale: "f"]);
 probe_struct!(instance_entry_layout, InstanceEntry, [world_from_object: "m4", object_from_world: "m4"]);
 probe_struct!(tlas_node_layout, TlasNode, [bounds_min: "v3", skip: "u", bounds_max: "v3", item: "u"]);

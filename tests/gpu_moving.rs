@@ -7,8 +7,10 @@ mod moving_common;
 
 use gpu_common::{assert_images_close, gpu, render_cpu, render_gpu, same_primitive_fraction};
 use moving_common::{
-    card_grid, check_ray_list, oracle, ray_list, scene, tracking_shot, STILL, THREE_MOVERS,
+    boundary_pixel, card_grid, check_ray_list, oracle, oracle_with, ray_list, scene, tracking_shot,
+    TwoWindows, JUMPING_TEAPOT, STILL, THREE_MOVERS,
 };
+use shutter_core::Lookup;
 use shutter_render::{FrameCamera, Scene};
 
 /// The GPU's sample-0 hits equal the oracle's for ≥ 99.9% of the pixels on a scene with
@@ -35,6 +37,55 @@ fn gpu_hits_through_a_deep_top_level_match_the_oracle() {
     let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
     let image = render_gpu(&scene, &camera, s);
     oracle(&desc, &scene, &camera, &image, 80).check("GPU");
+}
+
+/// A teapot whose path jumps once (two windows, two instances over one tree): the GPU's
+/// sample-0 hits equal the brute-force oracle's with the teapot where its window puts it
+/// at each ray's time, and the ray exactly at the jump sees the later window.
+#[test]
+fn gpu_path_with_a_jump_matches_the_oracle_in_each_window() {
+    let desc = scene(JUMPING_TEAPOT);
+    let s = &desc.image;
+    let (pixel, u) = boundary_pixel(&desc);
+    let windows = TwoWindows::new(f64::from(u));
+    let scene = windows.load(&desc, Lookup::Linear, 65);
+    let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
+    let image = render_gpu(&scene, &camera, s);
+    oracle_with(&desc, &scene, &camera, &image, 992, &|m, t| {
+        windows.place(m, t)
+    })
+    .check("GPU");
+    assert!(
+        image.primitive[pixel as usize] < 992,
+        "the ray at the jump (u = {u}) sees {}, not the teapot after it",
+        image.primitive[pixel as usize]
+    );
+}
+
+/// Across a jump (shaded: sun shadows and normals at each ray's time, in its window) the
+/// GPU render equals the CPU reference, for both table lookups.
+#[test]
+fn gpu_equals_cpu_across_a_jump() {
+    let desc = scene(&JUMPING_TEAPOT.replace("spp = 1", "spp = 4"));
+    let s = &desc.image;
+    let windows = TwoWindows::new(0.5);
+    let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
+    for lookup in [Lookup::Nearest, Lookup::Linear] {
+        let scene = windows.load(&desc, lookup, 5);
+        let gpu = render_gpu(&scene, &camera, s);
+        let cpu = render_cpu(&scene, &camera, s);
+        let same = same_primitive_fraction(&gpu, &cpu);
+        eprintln!("{lookup:?}: same primitive {same:.5}");
+        assert!(same >= 0.999, "{lookup:?}: {same}");
+        assert_images_close(
+            &format!("gpu-vs-cpu-jump-{lookup:?}"),
+            &gpu,
+            &cpu,
+            2e-3,
+            0.01,
+            0.005,
+        );
+    }
 }
 
 /// The GPU's ray list, like `trace_rays_cpu`, places moving meshes at the shutter's

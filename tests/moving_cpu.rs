@@ -5,10 +5,12 @@
 mod moving_common;
 
 use moving_common::{
-    card_grid, check_ray_list, oracle, ray_list, scene, tracking_shot, STILL, THREE_MOVERS,
+    boundary_pixel, card_grid, check_ray_list, oracle, oracle_with, ray_list, scene, tracking_shot,
+    TwoWindows, JUMPING_TEAPOT, STILL, THREE_MOVERS,
 };
+use shutter_core::Lookup;
 use shutter_render::trace_rays_cpu;
-use shutter_render::{render_cpu, FrameCamera, Image, RenderJob, Scene};
+use shutter_render::{render_cpu, render_cpu_pixel, FrameCamera, Image, RenderJob, Scene};
 
 /// Every primary ray of sample 0 against a brute-force oracle at its exact time: the
 /// same input triangle for ≥ 99.9% of the pixels (and far fewer against the meshes held
@@ -95,4 +97,58 @@ fn a_moving_mesh_under_exact_lookup_is_refused() {
         m.contains("teapot.obj") && m.contains("exact") && m.contains("linear"),
         "{m}"
     );
+}
+
+/// A teapot whose path jumps once (two windows of the shutter, each its own instance
+/// over one shared tree, with its own table and box): every primary ray's hit equals the
+/// brute-force oracle's with the teapot where its window puts it at the ray's time, and
+/// the ray exactly at the jump sees the later window, while with the jump one f32 step
+/// later the same ray still sees the earlier one.
+#[test]
+fn a_path_with_a_jump_matches_the_oracle_in_each_window() {
+    let desc = scene(JUMPING_TEAPOT);
+    let s = &desc.image;
+    let (pixel, u) = boundary_pixel(&desc);
+    let windows = TwoWindows::new(f64::from(u));
+    let scene = windows.load(&desc, Lookup::Linear, 65);
+    assert_eq!((scene.instance_count(), scene.blas_count()), (2, 1));
+    let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
+    let job = RenderJob::new(&scene, &camera, s).unwrap();
+    let image = render_cpu(&job, &mut |_, _| {});
+    oracle_with(&desc, &scene, &camera, &image, 992, &|m, t| {
+        windows.place(m, t)
+    })
+    .check("CPU");
+    assert!(
+        image.primitive[pixel as usize] < 992,
+        "the ray at the jump (u = {u}) sees {}, not the teapot after it",
+        image.primitive[pixel as usize]
+    );
+    let later = TwoWindows::new(f64::from(f32::from_bits(u.to_bits() + 1)));
+    let scene = later.load(&desc, Lookup::Linear, 65);
+    let job = RenderJob::new(&scene, &camera, s).unwrap();
+    let (x, y) = (pixel % s.width, pixel / s.width);
+    let (_, _, before) = render_cpu_pixel(&job, x, y).unwrap();
+    assert!(
+        before >= 992,
+        "one step before the jump the ray sees the teapot ({before})"
+    );
+}
+
+/// Windows must tile the shutter in time order: a gap, or none at all, is a mesh error
+/// naming the file.
+#[test]
+fn windows_that_do_not_tile_the_shutter_are_refused() {
+    let desc = scene(JUMPING_TEAPOT);
+    let mut gap = TwoWindows::new(0.5).windows(Lookup::Linear, 3);
+    gap[1].open = 0.6;
+    for windows in [gap, Vec::new()] {
+        let e = Scene::load_with_windows(&desc, |_, _, _| Ok(windows.clone())).unwrap_err();
+        let m = e.to_string();
+        assert!(matches!(e, shutter_render::RenderError::Mesh { .. }), "{m}");
+        assert!(
+            m.contains("teapot.obj") && m.contains("tile the shutter [0, 1]"),
+            "{m}"
+        );
+    }
 }

@@ -125,6 +125,15 @@ fn pins() -> Vec<Pin> {
             cpu: 0x240d_6538_818d_885a,
             gpu: 0x240d_6538_818d_885a,
         },
+        // Moving meshes (a spinning teapot, a driving bunny) under a moving camera: the
+        // instances and the top level. Pinned from the renderer before object windows
+        // existed (62e2f31): a continuous path is one window and traces as before.
+        Pin {
+            args: &["render", "docs/pictures/moving.toml", "-o", "{out}"],
+            out: "moving.exr",
+            cpu: 0xaeb0_380e_42fb_cc6e,
+            gpu: 0x7050_4b7b_a10d_c938,
+        },
         // The compare grid of a path some schemes refuse.
         Pin {
             args: &["compare", "assets/scenes/look-down-z.toml", "-o", "{out}"],

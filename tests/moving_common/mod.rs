@@ -4,8 +4,9 @@
 
 use std::path::{Path, PathBuf};
 
-use glam::DVec3;
-use shutter_core::scene::{parse_scene, SceneDesc};
+use glam::{DMat4, DQuat, DVec3};
+use shutter_core::scene::{parse_scene, FrameTable, SceneDesc, WindowTable};
+use shutter_core::{CameraTable, Lookup, Scheme, TransformKey, TransformPath};
 use shutter_render::layout::{TraceHit, TraceRay};
 use shutter_render::sampling::{sample_1d, sample_2d, DIM_PIXEL, DIM_TIME};
 use shutter_render::twin::CameraTwin;
@@ -197,12 +198,29 @@ pub fn brute_force_hit(
     d: DVec3,
     time: f64,
 ) -> u32 {
+    brute_force_hit_with(desc, objects, o, d, time, &|_, _| None)
+}
+
+/// A placement of the meshes other than their own paths: world_from_object of mesh
+/// `index` at scene time `time`, or `None` for its own.
+pub type Placement<'a> = &'a dyn Fn(usize, f64) -> Option<DMat4>;
+
+/// [`brute_force_hit`] with the meshes that `place` names placed by it.
+pub fn brute_force_hit_with(
+    desc: &SceneDesc,
+    objects: &[Vec<[DVec3; 3]>],
+    o: DVec3,
+    d: DVec3,
+    time: f64,
+    place: Placement,
+) -> u32 {
     let (mut best, mut hit, mut index) = (f64::INFINITY, u32::MAX, 0u32);
-    for (mesh, tris) in desc.meshes.iter().zip(objects) {
-        let m = mesh
-            .motion
-            .as_ref()
-            .map_or(mesh.world_from_object, |p| p.world_from_object(time));
+    for (mi, (mesh, tris)) in desc.meshes.iter().zip(objects).enumerate() {
+        let m = place(mi, time).unwrap_or_else(|| {
+            mesh.motion
+                .as_ref()
+                .map_or(mesh.world_from_object, |p| p.world_from_object(time))
+        });
         for t in tris {
             let w = t.map(|p| m.transform_point3(p));
             if let Some(h) = intersect(o, d, &w, best) {
@@ -220,6 +238,18 @@ pub fn oracle(
     camera: &FrameCamera,
     image: &Image,
     movers: u32,
+) -> Verdict {
+    oracle_with(desc, scene, camera, image, movers, &|_, _| None)
+}
+
+/// [`oracle`] with the meshes that `place` names placed by it ([`brute_force_hit_with`]).
+pub fn oracle_with(
+    desc: &SceneDesc,
+    scene: &Scene,
+    camera: &FrameCamera,
+    image: &Image,
+    movers: u32,
+    place: Placement,
 ) -> Verdict {
     let s = &desc.image;
     let twin = CameraTwin::new(camera, scene.origin());
@@ -247,7 +277,7 @@ pub fn oracle(
                 ray.origin.as_dvec3() + scene.origin(),
                 ray.direction.as_dvec3(),
             );
-            let oracle = |time: f64| brute_force_hit(desc, &objects, o, d, time);
+            let oracle = |time: f64| brute_force_hit_with(desc, &objects, o, d, time, place);
             let hit = oracle(time);
             let got = image.primitive[pixel as usize];
             same += usize::from(got == hit);
@@ -389,4 +419,151 @@ pub fn check_ray_list(desc: &SceneDesc, scene: &Scene, hits: &[TraceHit], device
     assert!(on_movers as f64 > 0.05 * n, "{on_movers}");
     assert!(at_open as f64 >= 0.999 * n, "{at_open}");
     assert!((at_close as f64) < 0.99 * n, "{at_close}");
+}
+
+/// A still camera over a static floor and a teapot (inputs 0..992) whose path jumps at
+/// a boundary time (see [`TwoWindows`]); its own keys only make it a moving mesh.
+pub const JUMPING_TEAPOT: &str = r#"
+[image]
+width = 96
+height = 64
+spp = 1
+[camera]
+shutter = [0.0, 1.0]
+[[camera.keys]]
+time = 0.0
+eye = [0.0, 0.5, 7.0]
+look = [0.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov = 45.0
+[[mesh]]
+path = "MESHES/teapot.obj"
+[[mesh.keys]]
+time = 0.0
+scale = [0.15, 0.15, 0.15]
+[[mesh.keys]]
+time = 1.0
+scale = [0.15, 0.15, 0.15]
+translate = [1.0, 0.0, 0.0]
+[[mesh]]
+path = "MESHES/floor.obj"
+scale = [6.0, 1.0, 6.0]
+translate = [0.0, -1.5, 0.0]
+[sun]
+direction = [0.3, 1.0, 0.8]
+irradiance = [2.0, 2.0, 2.0]
+[sky]
+radiance = [0.3, 0.4, 0.5]
+"#;
+
+/// The jumping teapot's path: `before` over [0, boundary), `after` over [boundary, 1],
+/// both keyed over the whole shutter [0, 1] (a translation and a 60° turn about y each,
+/// far apart), so the teapot jumps from one to the other at the boundary. Each window
+/// gets a uniform table of `entries` over its own times.
+pub struct TwoWindows {
+    /// The scene time of the jump.
+    pub boundary: f64,
+    before: TransformPath,
+    after: TransformPath,
+}
+
+impl TwoWindows {
+    pub fn new(boundary: f64) -> TwoWindows {
+        let path = |from: DVec3, to: DVec3, turn: f64| {
+            let key = |time: f64, at: DVec3, degrees: f64| TransformKey {
+                time,
+                world_from_object: DMat4::from_scale_rotation_translation(
+                    DVec3::splat(0.15),
+                    DQuat::from_rotation_y(degrees.to_radians()),
+                    at,
+                ),
+            };
+            let keys = [
+                key(0.0, from, 0.0),
+                key(0.5, (from + to) / 2.0, turn / 2.0),
+                key(1.0, to, turn),
+            ];
+            TransformPath::new(Scheme::TrsSlerp, &keys).unwrap()
+        };
+        TwoWindows {
+            boundary,
+            before: path(DVec3::new(-2.2, 0.2, 0.0), DVec3::new(-1.2, 0.5, 0.0), 60.0),
+            after: path(DVec3::new(1.5, -0.3, 0.5), DVec3::new(2.2, 0.0, 0.5), -60.0),
+        }
+    }
+
+    /// The teapot's (mesh 0's) world_from_object at scene time `t`.
+    pub fn place(&self, mesh: usize, t: f64) -> Option<DMat4> {
+        let path = if t < self.boundary {
+            &self.before
+        } else {
+            &self.after
+        };
+        (mesh == 0).then(|| path.world_from_object(t))
+    }
+
+    /// The two windows, each with a uniform table of `entries` under `lookup`.
+    pub fn windows(&self, lookup: Lookup, entries: usize) -> Vec<WindowTable> {
+        let window = |path: &TransformPath, open: f64, close: f64| WindowTable {
+            open,
+            close,
+            table: FrameTable::Table {
+                table: CameraTable::uniform(path.as_camera_path(), open, close, entries),
+                lookup,
+                bound_px: None,
+            },
+        };
+        vec![
+            window(&self.before, 0.0, self.boundary),
+            window(&self.after, self.boundary, 1.0),
+        ]
+    }
+
+    /// The scene of `desc` ([`JUMPING_TEAPOT`]) with the teapot in these windows.
+    pub fn load(&self, desc: &SceneDesc, lookup: Lookup, entries: usize) -> Scene {
+        Scene::load_with_windows(desc, |_, _, _| Ok(self.windows(lookup, entries)))
+            .unwrap_or_else(|e| panic!("{e}"))
+    }
+}
+
+/// A pixel of `desc` ([`JUMPING_TEAPOT`]) whose sample-0 ray meets the teapot placed
+/// after the jump but not before it, at that ray's own time u (in [0.3, 0.7]): (pixel,
+/// u). With the jump at u, that ray is exactly at the boundary.
+pub fn boundary_pixel(desc: &SceneDesc) -> (u32, f32) {
+    let s = &desc.image;
+    let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
+    let twin = CameraTwin::new(&camera, desc.camera.render_origin());
+    let objects: Vec<_> = desc
+        .meshes
+        .iter()
+        .map(|m| mesh_triangles(&m.source).unwrap().into_owned())
+        .collect();
+    for y in 0..s.height {
+        for x in 0..s.width {
+            let pixel = y * s.width + x;
+            let u = sample_1d(pixel, 0, DIM_TIME, s.seed);
+            if !(0.3..=0.7).contains(&u) {
+                continue;
+            }
+            let jitter = sample_2d(pixel, 0, DIM_PIXEL, s.seed);
+            let ray = twin.generate_ray(
+                [x as f32 + jitter[0], y as f32 + jitter[1]],
+                twin.sample_row(u, y),
+                s.width,
+                s.height,
+            );
+            let o = ray.origin.as_dvec3() + desc.camera.render_origin();
+            let d = ray.direction.as_dvec3();
+            // Just before u the teapot is still before the jump; at u it has jumped.
+            let before = TwoWindows::new(f64::from(u) + 1e-3);
+            let after = TwoWindows::new(f64::from(u));
+            let hit = |w: &TwoWindows| {
+                brute_force_hit_with(desc, &objects, o, d, f64::from(u), &|m, t| w.place(m, t))
+            };
+            if hit(&after) < 992 && hit(&before) >= 992 {
+                return (pixel, u);
+            }
+        }
+    }
+    panic!("no pixel sees the teapot only after the jump");
 }

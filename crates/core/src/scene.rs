@@ -294,4 +294,5 @@ pub use file::{
     parse_scene_with_warnings, SceneError, MAX_IMAGE_SIDE, MAX_SPP,
 };
 pub use frame::{frame_seed, FrameError};
+pub use object_table::WindowTable;
 pub use shot::GLTF_DEFAULT_FPS;

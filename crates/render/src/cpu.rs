@@ -153,7 +153,8 @@ fn object_ray(inst: &Instance, origin: Vec3, direction: Vec3, time: f32) -> (Vec
 }
 
 /// The hit in one leaf of the top level ([`crate::tlas`]): the static tree, or instance
-/// `item` with the ray in its object space; `any` for any hit rather than the closest.
+/// `item` with the ray in its object space (none when `time` is outside the instance's
+/// window); `any` for any hit rather than the closest.
 #[inline(always)]
 fn hit_in_leaf(
     scene: &Scene,
@@ -168,6 +169,9 @@ fn hit_in_leaf(
         return within(&scene.bvh, &scene.triangles, origin, direction, tmax);
     }
     let inst = &scene.instances[item as usize];
+    if !inst.window.contains(time) {
+        return (tmax, MISS);
+    }
     let (o, d) = object_ray(inst, origin, direction, time);
     let blas = &scene.blases[inst.blas];
     let (t, slot) = within(&blas.bvh, &blas.triangles, o, d, tmax);

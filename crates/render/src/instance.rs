@@ -86,7 +86,77 @@ impl Blas {
     }
 }
 
-/// One moving mesh: which BLAS, its slots, its material, its table and its box.
+/// An instance's window of warped shutter fraction x (the camera's lookup fraction,
+/// x = (t − open)/(close − open) for scene time t): a ray sees the instance when
+/// `start ≤ x < end`, and the instance's table is indexed by the local fraction
+/// (x − x0)·`scale`, the same f32 operations as `table_position` of instances.wgsl.
+///
+/// x lies in [0, 1]: the time sample u is in [0, 1 − 2⁻²⁴], the warps map [0, 1] into
+/// itself but round to 1 near it (ease-out's 1 − (1 − u)² is 1 in f32 for the last
+/// samples), and the rolling shutter's k·delay + exposure·w can round to 1 or an ulp past
+/// it. So the last window's `end` is `f32::MAX` (it includes x = 1 and any round-off past
+/// it), and the first window's x0 is 0. The scale is 1/(x1 − x0), taken on the host in
+/// f64: a multiplication is correctly rounded on every Vulkan device, a division only to
+/// 2.5 ulp, so the product is what keeps the GPU and the CPU equal bit for bit. A
+/// continuous path is one window: x0 = 0, scale 1, and (x − 0)·1 = x exactly, so its
+/// lookups are today's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Window {
+    /// x0, the window's first fraction.
+    pub start: f32,
+    /// x1, the next window's x0, or `f32::MAX` for the last window.
+    pub end: f32,
+    /// 1/(x1 − x0) (1 for an empty shutter).
+    pub scale: f32,
+}
+
+impl Window {
+    /// The whole shutter: [0, 1] and beyond, scale 1.
+    pub const WHOLE: Window = Window {
+        start: 0.0,
+        end: f32::MAX,
+        scale: 1.0,
+    };
+
+    /// Window `k` of `count` over scene times [`open`, `close`] of a shutter
+    /// [`shutter_open`, `shutter_close`]: x0 = (open − shutter_open)/(shutter_close −
+    /// shutter_open) in f64, rounded to f32 (0 for the first window), x1 likewise (1 for
+    /// the last). An empty shutter (a still frame) is [`Window::WHOLE`].
+    pub fn new(k: usize, count: usize, (open, close): (f64, f64), shutter: (f64, f64)) -> Window {
+        let span = shutter.1 - shutter.0;
+        if span <= 0.0 {
+            return Window::WHOLE;
+        }
+        let fraction = |t: f64| ((t - shutter.0) / span) as f32;
+        let x0 = if k == 0 { 0.0 } else { fraction(open) };
+        let x1 = if k + 1 == count { 1.0 } else { fraction(close) };
+        let width = f64::from(x1) - f64::from(x0);
+        Window {
+            start: x0,
+            end: if k + 1 == count { f32::MAX } else { x1 },
+            scale: if width > 0.0 {
+                (1.0 / width) as f32
+            } else {
+                1.0
+            },
+        }
+    }
+
+    /// True when a ray at warped fraction `x` sees the window's instance.
+    #[inline(always)]
+    pub fn contains(&self, x: f32) -> bool {
+        self.start <= x && x < self.end
+    }
+
+    /// The local fraction (x − x0)·scale that indexes the window's table.
+    #[inline(always)]
+    pub fn local(&self, x: f32) -> f32 {
+        (x - self.start) * self.scale
+    }
+}
+
+/// One moving mesh in one window of its shutter: which BLAS, its slots, its material,
+/// its window, its table and its box.
 #[derive(Clone, Debug)]
 pub(crate) struct Instance {
     /// Index into the scene's BLAS list.
@@ -97,6 +167,8 @@ pub(crate) struct Instance {
     pub material: u32,
     /// `Nearest` or `Linear`.
     pub lookup: Lookup,
+    /// The fractions x at which rays see this instance, and its table's local fraction.
+    pub window: Window,
     /// world_from_object per entry, relative to the render origin (f64 subtraction, then
     /// f32).
     pub world_from_object: Vec<Mat4>,
@@ -110,12 +182,14 @@ pub(crate) struct Instance {
 
 impl Instance {
     /// The instance of a BLAS whose object-space box is `object`, placed by `table` (a
-    /// [`FrameTable::Table`]; `Exact` is refused by the caller), relative to `origin`.
+    /// [`FrameTable::Table`]; `Exact` is refused by the caller) over `window`, relative
+    /// to `origin`. The motion bounds are the table's: a window's box covers only its
+    /// own entries.
     pub fn new(
         blas: usize,
         slot_base: u32,
         material: u32,
-        table: &FrameTable,
+        (table, window): (&FrameTable, Window),
         object: &Aabb,
         origin: DVec3,
     ) -> Option<Instance> {
@@ -142,6 +216,7 @@ impl Instance {
             slot_base,
             material,
             lookup: *lookup,
+            window,
             world_from_object: world.iter().map(|m| relative(m).as_mat4()).collect(),
             object_from_world: world
                 .iter()
@@ -152,13 +227,14 @@ impl Instance {
         })
     }
 
-    /// (world_from_object, object_from_world) at warped shutter fraction `x`.
+    /// (world_from_object, object_from_world) at warped shutter fraction `x` (in the
+    /// instance's window: the table is indexed by [`Window::local`]).
     pub fn at(&self, x: f32) -> (Mat4, Mat4) {
         let n = self.world_from_object.len();
         if n == 1 {
             return (self.world_from_object[0], self.object_from_world[0]);
         }
-        let x = x.clamp(0.0, 1.0);
+        let x = self.window.local(x).clamp(0.0, 1.0);
         let scaled = x * (n - 1) as f32;
         match self.lookup {
             Lookup::Linear => {
@@ -248,7 +324,9 @@ impl GpuInstances {
                     Lookup::Linear => crate::layout::CameraLookup::Linear as u32,
                     _ => crate::layout::CameraLookup::Nearest as u32,
                 },
-                ..Default::default()
+                window_start: inst.window.start,
+                window_end: inst.window.end,
+                window_scale: inst.window.scale,
             });
             entries.extend(
                 inst.world_from_object
@@ -320,7 +398,58 @@ mod tests {
             min: DVec3::splat(-1.0),
             max: DVec3::splat(1.0),
         };
-        Instance::new(0, 0, 0, &table, &object, DVec3::new(0.0, 0.0, 5.0)).unwrap()
+        Instance::new(
+            0,
+            0,
+            0,
+            (&table, Window::WHOLE),
+            &object,
+            DVec3::new(0.0, 0.0, 5.0),
+        )
+        .unwrap()
+    }
+
+    /// Windows against their closed forms: a shutter [2, 4] cut at 3 and 3.5 gives
+    /// x0 = 0, ½, ¾ and scales 2, 4, 4; a ray at a boundary sees the later window only;
+    /// the last window takes x = 1 and past it; one window is x itself, bit for bit.
+    #[test]
+    fn windows_tile_the_fractions() {
+        let shutter = (2.0, 4.0);
+        let w: Vec<Window> = [(2.0, 3.0), (3.0, 3.5), (3.5, 4.0)]
+            .iter()
+            .enumerate()
+            .map(|(k, &span)| Window::new(k, 3, span, shutter))
+            .collect();
+        let starts: Vec<f32> = w.iter().map(|w| w.start).collect();
+        let scales: Vec<f32> = w.iter().map(|w| w.scale).collect();
+        assert_eq!(starts, [0.0, 0.5, 0.75]);
+        assert_eq!(scales, [2.0, 4.0, 4.0]);
+        assert_eq!((w[0].end, w[1].end, w[2].end), (0.5, 0.75, f32::MAX));
+        let seen = |x: f32| -> Vec<usize> { (0..3).filter(|&k| w[k].contains(x)).collect() };
+        for (x, k) in [(0.0, 0), (0.4999, 0), (0.5, 1), (0.75, 2), (1.0, 2)] {
+            assert_eq!(seen(x), [k], "x = {x}");
+        }
+        assert_eq!(seen(1.0 + f32::EPSILON), [2]);
+        assert_eq!((w[1].local(0.5), w[1].local(0.625)), (0.0, 0.5));
+        // A still frame's shutter is one point: the whole window.
+        assert_eq!(Window::new(0, 1, (1.0, 1.0), (1.0, 1.0)), Window::WHOLE);
+        let whole = Window::new(0, 1, (0.0, 1.0), (0.0, 1.0));
+        assert_eq!(whole, Window::WHOLE);
+        for bits in (0..=1.0f32.to_bits()).step_by(9973) {
+            let x = f32::from_bits(bits);
+            assert_eq!(whole.local(x).to_bits(), x.to_bits());
+        }
+    }
+
+    /// An instance in the second half of the shutter indexes its table by the local
+    /// fraction: its entries 0 and 2 at x = ½ and x = 1, the blend between them at ¾.
+    #[test]
+    fn a_window_indexes_its_table_by_the_local_fraction() {
+        let mut i = instance(Lookup::Linear);
+        i.window = Window::new(1, 2, (0.5, 1.0), (0.0, 1.0));
+        let x_of = |x: f32| i.at(x).0.w_axis.x;
+        assert_eq!((x_of(0.5), x_of(1.0)), (0.0, 10.0));
+        assert!((x_of(0.75) - 5.0).abs() < 1e-6, "{}", x_of(0.75));
     }
 
     #[test]

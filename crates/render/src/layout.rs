@@ -116,7 +116,8 @@ const _: () = assert!(size_of::<Triangle>() == 48);
 /// One moving mesh as the shader reads it (`Instance` in common.wgsl): its render-space
 /// motion-bounded box, its entries in `instance_entries`, its tree's first node and
 /// triangle in the concatenated `nodes` and `triangles`, its first global slot, its
-/// material and its lookup (`CameraLookup::Nearest` or `Linear`).
+/// material, its lookup (`CameraLookup::Nearest` or `Linear`) and its window of the
+/// shutter.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct InstanceRecord {
@@ -138,12 +139,14 @@ pub struct InstanceRecord {
     pub material: u32,
     /// `CameraLookup` code: nearest or linear.
     pub lookup: u32,
-    /// Padding.
-    pub _pad0: u32,
-    /// Padding.
-    pub _pad1: u32,
-    /// Padding.
-    pub _pad2: u32,
+    /// x0: the first warped shutter fraction of the instance's window (`Window` in
+    /// instance.rs); a ray at fraction x sees the instance when
+    /// `window_start ≤ x < window_end`.
+    pub window_start: f32,
+    /// x1, the window's end (the next window's x0), or `f32::MAX` for the last window.
+    pub window_end: f32,
+    /// 1/(x1 − x0): the table is indexed by the local fraction (x − x0)·`window_scale`.
+    pub window_scale: f32,
 }
 const _: () = assert!(size_of::<InstanceRecord>() == 64);
 

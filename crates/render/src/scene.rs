@@ -8,11 +8,11 @@ use std::time::Duration;
 use glam::{DVec3, Vec3A};
 use obvhs::cwbvh::CwBvh;
 use obvhs::BvhBuildParams;
-use shutter_core::scene::{self, MeshSource, SceneDesc, Sun};
-use shutter_core::Aabb;
+use shutter_core::scene::{self, MeshSource, SceneDesc, Sun, WindowTable};
+use shutter_core::{Aabb, PathError, TransformPath};
 
 use crate::error::RenderError;
-use crate::instance::{to_f32, Blas, Instance};
+use crate::instance::{to_f32, Blas, Instance, Window};
 use crate::layout::{self, Triangle, STACK_SIZE};
 use crate::tlas::Tlas;
 
@@ -62,7 +62,8 @@ pub struct Scene {
     pub(crate) sky: glam::Vec3,
     /// Object-space trees of the moving meshes (one per mesh file).
     pub(crate) blases: Vec<Blas>,
-    /// The moving meshes, in slot order (slots after the static triangles').
+    /// The moving meshes, one per window of each, in slot order (slots after the static
+    /// triangles'; each window has its own).
     pub(crate) instances: Vec<Instance>,
     /// The top level: the static tree (when it has triangles), then a tree over the
     /// instances' motion boxes.
@@ -87,6 +88,27 @@ impl Scene {
     /// moving mesh under `lookup = "exact"` (objects are looked up in tables only);
     /// `RenderError::Camera` when an object table is refused.
     pub fn load(desc: &SceneDesc) -> Result<Scene, RenderError> {
+        let (w, h) = (desc.image.width, desc.image.height);
+        Scene::load_with_windows(desc, |_, motion, object| {
+            desc.camera.object_tables(motion, object, w, h)
+        })
+    }
+
+    /// [`Scene::load`] with the windows and object tables of each moving mesh from
+    /// `windows(mesh index, path, object-space box)` instead of
+    /// [`CameraDesc::object_tables`]: one instance per window, all sharing the mesh's
+    /// BLAS, each with its own slots (so a hit's slot names its window) and the motion
+    /// bounds of its own table. For tests and measurements of other table policies.
+    ///
+    /// [`CameraDesc::object_tables`]: shutter_core::scene::CameraDesc::object_tables
+    ///
+    /// # Errors
+    /// As [`Scene::load`]; `RenderError::Mesh` naming the mesh when its windows do not
+    /// tile the shutter in time order.
+    pub fn load_with_windows(
+        desc: &SceneDesc,
+        mut windows: impl FnMut(usize, &TransformPath, &Aabb) -> Result<Vec<WindowTable>, PathError>,
+    ) -> Result<Scene, RenderError> {
         let origin = desc.camera.render_origin();
         let mut triangles = Vec::new();
         let mut triangle_material = Vec::new();
@@ -143,7 +165,7 @@ impl Scene {
                 *slot = static_input[*slot as usize];
             }
             for (mi, motion, tris, first) in moving {
-                scene.add_instance(desc, mi, motion, &tris, first)?;
+                scene.add_instance(desc, mi, motion, &tris, first, &mut windows)?;
             }
             let boxes: Vec<_> = scene
                 .instances
@@ -155,24 +177,30 @@ impl Scene {
         Ok(scene)
     }
 
-    /// Add moving mesh `mi` of `desc` as an instance: its file's BLAS (built on first use),
-    /// its object table and motion bounds; its triangles `tris` (object space) are
-    /// inputs `first`, `first + 1`, ….
+    /// Add moving mesh `mi` of `desc` as one instance per window of its path (from
+    /// `windows`): its file's BLAS (built on first use), each window's object table and
+    /// motion bounds; its triangles `tris` (object space) are inputs `first`,
+    /// `first + 1`, …, in every window's slots.
     fn add_instance(
         &mut self,
         desc: &SceneDesc,
         mi: usize,
-        motion: &shutter_core::TransformPath,
+        motion: &TransformPath,
         tris: &[[DVec3; 3]],
         first: u32,
+        windows: &mut impl FnMut(usize, &TransformPath, &Aabb) -> Result<Vec<WindowTable>, PathError>,
     ) -> Result<(), RenderError> {
         let mesh = &desc.meshes[mi];
         let shared = desc.meshes[..mi]
             .iter()
-            .filter(|m| m.motion.as_ref().is_some_and(|p| !p.is_static()))
-            .position(|m| m.source.same_data(&mesh.source));
+            .position(|m| {
+                m.motion.as_ref().is_some_and(|p| !p.is_static())
+                    && m.source.same_data(&mesh.source)
+            })
+            // An instance's material is its mesh's index.
+            .and_then(|k| self.instances.iter().find(|i| i.material == k as u32));
         let blas = match shared {
-            Some(k) => self.instances[k].blas,
+            Some(instance) => instance.blas,
             None => {
                 let (blas, time) = Blas::build(&to_f32(tris), |_| 0, default_build_params())?;
                 self.build_time += time;
@@ -189,19 +217,30 @@ impl Scene {
             ]
             .map(|v| v.as_dvec3())
         }));
-        let (w, h) = (desc.image.width, desc.image.height);
-        let table = desc.camera.object_table(motion, &object, w, h)?;
-        let slot_base = self.original.len() as u32;
-        let instance = Instance::new(blas, slot_base, mi as u32, &table, &object, self.origin)
-            .ok_or_else(|| RenderError::Mesh {
-                path: mesh.source.name().to_path_buf(),
-                line: None,
-                message: "a moving mesh cannot use lookup `exact`: object matrices are looked up in tables; use lookup `nearest` or `linear`".into(),
-            })?;
+        let tables = windows(mi, motion, &object)?;
+        let shutter = (desc.camera.shutter.open, desc.camera.shutter.close);
+        let error = |message: String| RenderError::Mesh {
+            path: mesh.source.name().to_path_buf(),
+            line: None,
+            message,
+        };
+        if !tiles_the_shutter(&tables, shutter) {
+            let spans: Vec<_> = tables.iter().map(|w| [w.open, w.close]).collect();
+            return Err(error(format!(
+                "its windows {spans:?} do not tile the shutter [{}, {}] in time order",
+                shutter.0, shutter.1
+            )));
+        }
         debug_assert_eq!(self.blases[blas].original.len(), tris.len());
-        let original = &self.blases[blas].original;
-        self.original.extend(original.iter().map(|&i| first + i));
-        self.instances.push(instance);
+        for (k, w) in tables.iter().enumerate() {
+            let window = Window::new(k, tables.len(), (w.open, w.close), shutter);
+            let slot_base = self.original.len() as u32;
+            let instance = Instance::new(blas, slot_base, mi as u32, (&w.table, window), &object, self.origin)
+                .ok_or_else(|| error("a moving mesh cannot use lookup `exact`: object matrices are looked up in tables; use lookup `nearest` or `linear`".into()))?;
+            let original = &self.blases[blas].original;
+            self.original.extend(original.iter().map(|&i| first + i));
+            self.instances.push(instance);
+        }
         Ok(())
     }
 
@@ -335,7 +374,8 @@ impl Scene {
         self.triangles.len()
     }
 
-    /// Number of moving meshes (instances over object-space BVHs).
+    /// Number of instances over object-space BVHs: one per moving mesh and window of its
+    /// shutter (one window for a continuous path).
     pub fn instance_count(&self) -> usize {
         self.instances.len()
     }
@@ -386,6 +426,18 @@ impl Scene {
     pub fn to_render_space(&self, p: DVec3) -> glam::Vec3 {
         (p - self.origin).as_vec3()
     }
+}
+
+/// True when `windows` tile [open, close]: at least one, the first opening at `open`,
+/// each closing where the next opens, none backwards, the last closing at `close`.
+fn tiles_the_shutter(windows: &[WindowTable], (open, close): (f64, f64)) -> bool {
+    let (Some(first), Some(last)) = (windows.first(), windows.last()) else {
+        return false;
+    };
+    first.open == open
+        && last.close == close
+        && windows.iter().all(|w| w.open <= w.close)
+        && windows.windows(2).all(|p| p[0].close == p[1].open)
 }
 
 /// Levels below the root of a CWBVH (0 for a single node or an empty tree): the most

@@ -13,6 +13,26 @@ use crate::transform_path::TransformPath;
 /// Samples of the camera's eye and of the object's path for the distance between them.
 const DISTANCE_SAMPLES: usize = 256;
 
+/// One window of a moving mesh's shutter: the scene times [`open`, `close`] over which
+/// its path is continuous, and the object table covering only that window. A continuous
+/// path is one window, the whole shutter; a path with jumps is one window between each
+/// jump and the next, in time order, the windows tiling the shutter.
+///
+/// [`open`]: WindowTable::open
+/// [`close`]: WindowTable::close
+#[derive(Clone, Debug)]
+pub struct WindowTable {
+    /// The window's first scene time.
+    pub open: f64,
+    /// The window's last scene time (the next window's `open`).
+    pub close: f64,
+    /// The object table over [`open`, `close`] ([`CameraDesc::object_table`]'s policy).
+    ///
+    /// [`open`]: WindowTable::open
+    /// [`close`]: WindowTable::close
+    pub table: FrameTable,
+}
+
 /// The distance between two boxes (0 when they overlap).
 fn box_distance(a: &Aabb, b: &Aabb) -> f64 {
     let gap = (a.min - b.max).max(b.min - a.max).max(DVec3::ZERO);
@@ -75,6 +95,26 @@ impl CameraDesc {
                 budget,
             ))
         })
+    }
+
+    /// The windows of a moving mesh's path over the shutter, each with its own object
+    /// table ([`WindowTable`]). Stand-in until paths can jump: every path is continuous,
+    /// so this is one window, the whole shutter, with [`CameraDesc::object_table`].
+    ///
+    /// # Errors
+    /// As [`CameraDesc::object_table`].
+    pub fn object_tables(
+        &self,
+        motion: &TransformPath,
+        object: &Aabb,
+        width: u32,
+        height: u32,
+    ) -> Result<Vec<WindowTable>, PathError> {
+        Ok(vec![WindowTable {
+            open: self.shutter.open,
+            close: self.shutter.close,
+            table: self.object_table(motion, object, width, height)?,
+        }])
     }
 
     /// The pixel budget that [`CameraDesc::object_table`]'s `auto` meets for a moving
