@@ -232,6 +232,15 @@ impl Scene {
             )));
         }
         debug_assert_eq!(self.blases[blas].original.len(), tris.len());
+        // Every window has its own slots: all of them must stay below LIGHT_HIT_BIT.
+        let slots = self.original.len() as u64 + (tables.len() * tris.len()) as u64;
+        if slots >= u64::from(layout::LIGHT_HIT_BIT) {
+            return Err(error(format!(
+                "{} windows of {} triangles: too many slots",
+                tables.len(),
+                tris.len()
+            )));
+        }
         for (k, w) in tables.iter().enumerate() {
             let window = Window::new(k, tables.len(), (w.open, w.close), shutter);
             let slot_base = self.original.len() as u32;
