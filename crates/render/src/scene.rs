@@ -679,6 +679,74 @@ mod tests {
         }
     }
 
+    /// A quad held at x = −5 over [0, ½) and at x = +5 over [½, 1] (two windows of
+    /// static tables): two instances over one BLAS, each with its own slots (mapping to
+    /// the same inputs) and the box of its own placement only; a ray down −y at x = ±5
+    /// meets the quad only in its window, and at exactly ½ sees the later one.
+    #[test]
+    fn each_window_is_an_instance_with_its_own_slots_and_box() {
+        use shutter_core::scene::{FrameTable, WindowTable};
+        use shutter_core::{CameraTable, Lookup, Scheme, TransformKey};
+        let obj = write(
+            "window-quad.obj",
+            "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nf 1 2 3 4\n",
+        );
+        let text = format!(
+            "[camera]\nshutter = [0.0, 1.0]\n[[camera.keys]]\ntime = 0.0\neye = [0.0, 5.0, 0.0]\nlook = [0.0, 0.0, 0.0]\nup = [0.0, 0.0, -1.0]\nfov = 40.0\n[[mesh]]\npath = {:?}\n[[mesh.keys]]\ntime = 0.0\n[[mesh.keys]]\ntime = 1.0\ntranslate = [1.0, 0.0, 0.0]\n",
+            obj.display().to_string()
+        );
+        let desc = scene::parse_scene(&text, Path::new("w.toml")).unwrap();
+        let held = |x: f64, open: f64, close: f64| {
+            let key = TransformKey {
+                time: 0.0,
+                world_from_object: glam::DMat4::from_translation(DVec3::new(x, 0.0, 0.0)),
+            };
+            let path = TransformPath::new(Scheme::MatrixLerp, &[key]).unwrap();
+            WindowTable {
+                open,
+                close,
+                table: FrameTable::Table {
+                    table: CameraTable::uniform(path.as_camera_path(), open, close, 2),
+                    lookup: Lookup::Linear,
+                    bound_px: None,
+                },
+            }
+        };
+        let windows = || vec![held(-5.0, 0.0, 0.5), held(5.0, 0.5, 1.0)];
+        let s = Scene::load_with_windows(&desc, |_, _, _| Ok(windows())).unwrap();
+        assert_eq!((s.instance_count(), s.blas_count()), (2, 1));
+        let (a, b) = (&s.instances[0], &s.instances[1]);
+        assert_eq!((a.blas, a.slot_base, b.slot_base), (0, 0, 2));
+        assert_eq!((a.window.start, a.window.end), (0.0, 0.5));
+        assert_eq!(
+            (b.window.start, b.window.end, b.window.scale),
+            (0.5, f32::MAX, 2.0)
+        );
+        let mut inputs = s.original.clone();
+        inputs.sort_unstable();
+        assert_eq!(inputs, [0, 0, 1, 1]);
+        // Render space is centred on the eye (0, 5, 0): the quads span x in [−6, −4] and
+        // [4, 6], each box padded by 1e-5·(1 + its largest coordinate) only.
+        for (inst, lo, hi) in [(a, -6.0f32, -4.0f32), (b, 4.0, 6.0)] {
+            assert!((inst.bounds_min.x - lo).abs() < 1e-3 && (inst.bounds_max.x - hi).abs() < 1e-3);
+        }
+        let hit = |x: f32, time: f32| {
+            let (_, slot) = crate::cpu::closest_hit(
+                &s,
+                glam::Vec3::new(x, 0.0, 0.0),
+                -glam::Vec3::Y,
+                f32::INFINITY,
+                time,
+            );
+            (slot != layout::MISS).then(|| s.instance_of(slot).slot_base)
+        };
+        let before = f32::from_bits(0.5f32.to_bits() - 1);
+        assert_eq!((hit(-5.0, before), hit(5.0, before)), (Some(0), None));
+        assert_eq!((hit(-5.0, 0.5), hit(5.0, 0.5)), (None, Some(2)));
+        assert_eq!((hit(-5.0, 1.0), hit(5.0, 1.0)), (None, Some(2)));
+        assert_eq!((hit(-5.0, 0.0), hit(5.0, 0.0)), (Some(0), None));
+    }
+
     #[test]
     fn quad_triangulates_and_leaves_index_slots() {
         let p = write(
