@@ -334,3 +334,59 @@ fn a_failing_frame_stops_with_its_number_and_keeps_the_frames_before() {
         ["f_1.png", "f_2.png", "scene.toml", "tri.obj"].map(String::from)
     );
 }
+
+/// A locked-off camera (the eye still, so every frame has the same render origin and the
+/// range builds the static tree once) over a still floor and a triangle sliding 2 units
+/// in 1 s: frame 3 alone is frame 3 of the range, on the GPU and on the CPU reference;
+/// two frames differ, so the moving triangle is placed per frame.
+#[test]
+fn a_still_camera_over_a_moving_mesh_gives_each_frame_alone_as_in_the_range() {
+    let d = scratch("still");
+    std::fs::write(d.join("tri.obj"), "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    std::fs::write(
+        d.join("floor.obj"),
+        "v -4 -1 -4\nv 4 -1 -4\nv 4 -1 4\nv -4 -1 4\nf 1 2 3 4\n",
+    )
+    .unwrap();
+    let key = |t: f64| {
+        format!("[[camera.keys]]\ntime = {t}\neye = [0.0, 1.0, 8.0]\nlook = [0.0, 0.0, 0.0]\nup = [0.0, 1.0, 0.0]\nfov = 30.0\n")
+    };
+    let text = format!(
+        "[image]\nwidth = 24\nheight = 16\nspp = 2\nseed = 5\n[camera]\n{}{}\
+         [[mesh]]\npath = \"floor.obj\"\nalbedo = [0.8, 0.8, 0.8]\n\
+         [[mesh]]\npath = \"tri.obj\"\nalbedo = [0.9, 0.3, 0.2]\n\
+         [[mesh.keys]]\ntime = 0.0\ntranslate = [-1.0, 0.0, 0.0]\n\
+         [[mesh.keys]]\ntime = 1.0\ntranslate = [1.0, 0.0, 0.0]\n\
+         [sky]\nradiance = [0.2, 0.3, 0.4]\n",
+        key(0.0),
+        key(1.0)
+    );
+    let sc = d.join("scene.toml");
+    std::fs::write(&sc, text).unwrap();
+    for device in ["gpu", "cpu"] {
+        let render = |frames: &str, out: &str| {
+            ok(&run(&[
+                "render",
+                "--device",
+                device,
+                s(&sc),
+                "--frames",
+                frames,
+                "-o",
+                s(&d.join(out)),
+            ]))
+        };
+        render("1-4", &format!("{device}_#.png"));
+        render("3", &format!("{device}_alone.png"));
+        assert_eq!(
+            bytes(&d.join(format!("{device}_alone.png"))),
+            bytes(&d.join(format!("{device}_3.png"))),
+            "{device}"
+        );
+        assert_ne!(
+            pixels(&d.join(format!("{device}_1.png"))),
+            pixels(&d.join(format!("{device}_4.png"))),
+            "{device}"
+        );
+    }
+}

@@ -1,7 +1,8 @@
 //! `shutter render --frames`: a shot, frame after frame on one device. Each frame is
 //! [`SceneDesc::at_frame`] of the scene (its own shutter interval and seed), loaded and
 //! tabled for that interval alone, so a frame rendered alone or inside a range is the
-//! same picture bit for bit. An output that exists is left alone unless `--overwrite`; a
+//! same picture bit for bit. The meshes are read once for the range, and the trees that
+//! do not depend on the frame are built once ([`ShotGeometry`]). An output that exists is left alone unless `--overwrite`; a
 //! failed frame stops the command with its number, and the frames before it stay written.
 
 use std::path::{Path, PathBuf};
@@ -9,7 +10,7 @@ use std::time::Instant;
 
 use anyhow::Result;
 use shutter_core::scene::SceneDesc;
-use shutter_render::{write_image, FrameCamera, RenderJob, Scene};
+use shutter_render::{write_image, FrameCamera, RenderJob, ShotGeometry};
 
 use crate::args::RenderArgs;
 use crate::commands::{apply_overrides, check_output, load, wrote_line};
@@ -65,31 +66,34 @@ fn render_all(
     let frames = todo.len() as u64;
     let label = format!("frames {}-{}", range.first, range.last);
     let bar = progress_bar(&label, frames);
+    let mut geometry = ShotGeometry::new();
     for (i, (f, out)) in todo.iter().enumerate() {
         // Every frame has the same samples: the bar spans them all, frame i from i·total.
         let mut progress = |done: u64, total: u64| {
             bar.set_length(total * frames);
             bar.set_position(total * i as u64 + done);
         };
-        let line =
-            render_frame(desc, *f, out, device, &mut progress).map_err(|e| in_frame(*f, e))?;
+        let line = render_frame(desc, *f, out, device, &mut geometry, &mut progress)
+            .map_err(|e| in_frame(*f, e))?;
         bar.suspend(|| eprintln!("frame {f}: {line}"));
     }
     bar.finish_and_clear();
     Ok(())
 }
 
-/// Frame `frame` of `desc` written to `out`; its closing line.
+/// Frame `frame` of `desc` written to `out`, its scene made from `geometry` (what the
+/// frames before it read and built); its closing line.
 fn render_frame(
     desc: &SceneDesc,
     frame: u32,
     out: &Path,
     device: &Device,
+    geometry: &mut ShotGeometry,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<String> {
     let at = desc.at_frame(frame).map_err(bad)?;
     let t0 = Instant::now();
-    let scene = Scene::load(&at).map_err(render_error)?;
+    let scene = geometry.scene(&at).map_err(render_error)?;
     let (w, h) = (at.image.width, at.image.height);
     let camera = FrameCamera::new(&at.camera, w, h).map_err(render_error)?;
     let job = RenderJob::new(&scene, &camera, &at.image).map_err(render_error)?;

@@ -19,6 +19,7 @@
 mod camera;
 mod cpu;
 mod error;
+mod geometry;
 mod gpu;
 mod image;
 mod instance;
@@ -33,6 +34,7 @@ pub mod twin;
 pub use camera::{FrameCamera, EXACT_SCHEMES};
 pub use cpu::{render_cpu, render_cpu_pixel, trace_rays_cpu};
 pub use error::RenderError;
+pub use geometry::ShotGeometry;
 pub use gpu::{
     no_adapter_error, Gpu, GpuRenderer, KernelOptions, PipelineKey, PreparedScene, Profile, Tile,
     TilePlan, DRIVER_HINT, MAX_TILE_PIXELS, SAMPLES_PER_SUBMIT, SHADER_SOURCE, TRACE_WORKGROUP,

@@ -9,10 +9,10 @@ use glam::{DVec3, Vec3A};
 use obvhs::cwbvh::CwBvh;
 use obvhs::BvhBuildParams;
 use shutter_core::scene::{self, MeshSource, SceneDesc, Sun};
-use shutter_core::Aabb;
 
 use crate::error::RenderError;
-use crate::instance::{to_f32, Blas, Instance};
+use crate::geometry::ShotGeometry;
+use crate::instance::{Blas, Instance};
 use crate::layout::{self, Triangle, STACK_SIZE};
 use crate::tlas::Tlas;
 
@@ -67,7 +67,7 @@ pub struct Scene {
     /// The top level: the static tree (when it has triangles), then a tree over the
     /// instances' motion boxes.
     pub(crate) tlas: Tlas,
-    build_time: Duration,
+    pub(crate) build_time: Duration,
 }
 
 impl Scene {
@@ -86,123 +86,11 @@ impl Scene {
     /// file cannot be read or parsed, has no faces, or has NaN/inf vertices, and for a
     /// moving mesh under `lookup = "exact"` (objects are looked up in tables only);
     /// `RenderError::Camera` when an object table is refused.
+    ///
+    /// The frames of a shot take [`ShotGeometry::scene`] instead: the same scene, with
+    /// the meshes read and the trees that do not depend on the frame built once.
     pub fn load(desc: &SceneDesc) -> Result<Scene, RenderError> {
-        let origin = desc.camera.render_origin();
-        let mut triangles = Vec::new();
-        let mut triangle_material = Vec::new();
-        let mut static_input = Vec::new();
-        let mut materials = Vec::new();
-        let mut moving = Vec::new();
-        let mut input = 0u32;
-        for (mi, mesh) in desc.meshes.iter().enumerate() {
-            let tris = mesh_triangles(&mesh.source)?;
-            materials.push(Material {
-                albedo: mesh.albedo,
-                emission: mesh.emission,
-            });
-            if let Some(motion) = mesh.motion.as_ref().filter(|p| !p.is_static()) {
-                let first = input;
-                input += tris.len() as u32;
-                moving.push((mi, motion, tris, first));
-                continue;
-            }
-            for &[a, b, c] in tris.iter() {
-                let m = &mesh.world_from_object;
-                let w = [
-                    m.transform_point3(a),
-                    m.transform_point3(b),
-                    m.transform_point3(c),
-                ];
-                if w.iter().any(|p| !p.is_finite()) {
-                    return Err(RenderError::Mesh {
-                        path: mesh.source.name().to_path_buf(),
-                        line: None,
-                        message: "a vertex is not finite after world_from_object".into(),
-                    });
-                }
-                triangles.push(w);
-                triangle_material.push(mi as u32);
-                static_input.push(input);
-                input += 1;
-            }
-        }
-        let lighting = Lighting {
-            sun: desc.sun,
-            area_lights: desc.area_lights.clone(),
-            sky: desc.sky,
-        };
-        let mut scene = Scene::from_triangles(
-            &triangles,
-            &triangle_material,
-            &materials,
-            &lighting,
-            origin,
-        )?;
-        if !moving.is_empty() {
-            for slot in &mut scene.original {
-                *slot = static_input[*slot as usize];
-            }
-            for (mi, motion, tris, first) in moving {
-                scene.add_instance(desc, mi, motion, &tris, first)?;
-            }
-            let boxes: Vec<_> = scene
-                .instances
-                .iter()
-                .map(|i| (i.bounds_min, i.bounds_max))
-                .collect();
-            scene.tlas = Tlas::build(&boxes, !scene.triangles.is_empty());
-        }
-        Ok(scene)
-    }
-
-    /// Add moving mesh `mi` of `desc` as an instance: its file's BLAS (built on first use),
-    /// its object table and motion bounds; its triangles `tris` (object space) are
-    /// inputs `first`, `first + 1`, ….
-    fn add_instance(
-        &mut self,
-        desc: &SceneDesc,
-        mi: usize,
-        motion: &shutter_core::TransformPath,
-        tris: &[[DVec3; 3]],
-        first: u32,
-    ) -> Result<(), RenderError> {
-        let mesh = &desc.meshes[mi];
-        let shared = desc.meshes[..mi]
-            .iter()
-            .filter(|m| m.motion.as_ref().is_some_and(|p| !p.is_static()))
-            .position(|m| m.source.same_data(&mesh.source));
-        let blas = match shared {
-            Some(k) => self.instances[k].blas,
-            None => {
-                let (blas, time) = Blas::build(&to_f32(tris), |_| 0, default_build_params())?;
-                self.build_time += time;
-                self.blases.push(blas);
-                self.blases.len() - 1
-            }
-        };
-        let object = Aabb::of_points(self.blases[blas].triangles.iter().flat_map(|t| {
-            let v0 = glam::Vec3::from_array(t.v0);
-            [
-                v0,
-                v0 + glam::Vec3::from_array(t.e1),
-                v0 + glam::Vec3::from_array(t.e2),
-            ]
-            .map(|v| v.as_dvec3())
-        }));
-        let (w, h) = (desc.image.width, desc.image.height);
-        let table = desc.camera.object_table(motion, &object, w, h)?;
-        let slot_base = self.original.len() as u32;
-        let instance = Instance::new(blas, slot_base, mi as u32, &table, &object, self.origin)
-            .ok_or_else(|| RenderError::Mesh {
-                path: mesh.source.name().to_path_buf(),
-                line: None,
-                message: "a moving mesh cannot use lookup `exact`: object matrices are looked up in tables; use lookup `nearest` or `linear`".into(),
-            })?;
-        debug_assert_eq!(self.blases[blas].original.len(), tris.len());
-        let original = &self.blases[blas].original;
-        self.original.extend(original.iter().map(|&i| first + i));
-        self.instances.push(instance);
-        Ok(())
+        ShotGeometry::new().scene(desc)
     }
 
     /// Build a scene from world-space triangles, each with an index into `materials`,
@@ -243,43 +131,27 @@ impl Scene {
         origin: DVec3,
         params: BvhBuildParams,
     ) -> Result<Scene, RenderError> {
-        if triangles.len() != triangle_material.len() {
-            return Err(RenderError::Scene(format!(
-                "{} triangles but {} material indices",
-                triangles.len(),
-                triangle_material.len()
-            )));
-        }
-        if triangles.len() >= (u32::MAX / 2) as usize {
-            return Err(RenderError::Scene(format!(
-                "{} triangles: too many",
-                triangles.len()
-            )));
-        }
-        for (i, t) in triangles.iter().enumerate() {
-            if t.iter().any(|p| !p.is_finite()) {
-                return Err(RenderError::Scene(format!(
-                    "triangle {i} has a non-finite vertex: {t:?}"
-                )));
-            }
-            if triangle_material[i] as usize >= materials.len() {
-                return Err(RenderError::Scene(format!(
-                    "triangle {i} uses material {} of {}",
-                    triangle_material[i],
-                    materials.len()
-                )));
-            }
-        }
-        // Render space: subtract the origin in f64, then round to f32.
-        let render: Vec<obvhs::triangle::Triangle> = triangles
-            .iter()
-            .map(|t| obvhs::triangle::Triangle {
-                v0: Vec3A::from((t[0] - origin).as_vec3()),
-                v1: Vec3A::from((t[1] - origin).as_vec3()),
-                v2: Vec3A::from((t[2] - origin).as_vec3()),
-            })
-            .collect();
-        let (blas, build_time) = Blas::build(&render, |i| triangle_material[i], params)?;
+        let (blas, build_time) = static_tree(
+            triangles,
+            triangle_material,
+            materials.len(),
+            origin,
+            params,
+        )?;
+        Ok(Scene::with_static_tree(
+            blas, build_time, materials, lighting, origin,
+        ))
+    }
+
+    /// The scene of a static tree built by [`static_tree`] for `origin`: materials and
+    /// lights packed, lights relative to `origin`, and no instances.
+    pub(crate) fn with_static_tree(
+        blas: Blas,
+        build_time: Duration,
+        materials: &[Material],
+        lighting: &Lighting,
+        origin: DVec3,
+    ) -> Scene {
         let Blas {
             bvh,
             triangles: gpu_triangles,
@@ -314,7 +186,7 @@ impl Scene {
             )
         });
         let tlas = Tlas::build(&[], !gpu_triangles.is_empty());
-        Ok(Scene {
+        Scene {
             origin,
             bvh,
             triangles: gpu_triangles,
@@ -327,7 +199,7 @@ impl Scene {
             instances: Vec::new(),
             tlas,
             build_time,
-        })
+        }
     }
 
     /// Number of triangles (BVH slots; equal to the input count without spatial splits).
@@ -386,6 +258,59 @@ impl Scene {
     pub fn to_render_space(&self, p: DVec3) -> glam::Vec3 {
         (p - self.origin).as_vec3()
     }
+}
+
+/// The static tree of world-space `triangles` (each with an index into `material_count`
+/// materials) in the render space of `origin`: each vertex minus `origin` in f64, rounded
+/// to f32, then the CWBVH with the triangles in leaf order; with the build's wall time.
+/// A pure function of its arguments, so a tree built once serves every frame whose
+/// origin is the same bits ([`crate::ShotGeometry`]).
+///
+/// # Errors
+/// As [`Scene::from_triangles`].
+pub(crate) fn static_tree(
+    triangles: &[[DVec3; 3]],
+    triangle_material: &[u32],
+    material_count: usize,
+    origin: DVec3,
+    params: BvhBuildParams,
+) -> Result<(Blas, Duration), RenderError> {
+    if triangles.len() != triangle_material.len() {
+        return Err(RenderError::Scene(format!(
+            "{} triangles but {} material indices",
+            triangles.len(),
+            triangle_material.len()
+        )));
+    }
+    if triangles.len() >= (u32::MAX / 2) as usize {
+        return Err(RenderError::Scene(format!(
+            "{} triangles: too many",
+            triangles.len()
+        )));
+    }
+    for (i, t) in triangles.iter().enumerate() {
+        if t.iter().any(|p| !p.is_finite()) {
+            return Err(RenderError::Scene(format!(
+                "triangle {i} has a non-finite vertex: {t:?}"
+            )));
+        }
+        if triangle_material[i] as usize >= material_count {
+            return Err(RenderError::Scene(format!(
+                "triangle {i} uses material {} of {}",
+                triangle_material[i], material_count
+            )));
+        }
+    }
+    // Render space: subtract the origin in f64, then round to f32.
+    let render: Vec<obvhs::triangle::Triangle> = triangles
+        .iter()
+        .map(|t| obvhs::triangle::Triangle {
+            v0: Vec3A::from((t[0] - origin).as_vec3()),
+            v1: Vec3A::from((t[1] - origin).as_vec3()),
+            v2: Vec3A::from((t[2] - origin).as_vec3()),
+        })
+        .collect();
+    Blas::build(&render, |i| triangle_material[i], params)
 }
 
 /// Levels below the root of a CWBVH (0 for a single node or an empty tree): the most
