@@ -276,3 +276,49 @@ fn moving_instances_of_one_gltf_mesh_share_their_tree() {
     assert_eq!(scene.instance_count(), 3);
     assert_eq!(scene.blas_count(), 2);
 }
+
+/// `shutter path` on a glTF shot, on its own and through a `[gltf]` scene file (whose
+/// `[camera]` scheme overrides the glTF's trs-slerp), prints the path of the scene file
+/// that writes the same keys by hand, flags and all; and the keys are the file's: at
+/// T1/2 the camera sits halfway between (0.5, 0.5, 4) and (1, 0.5, 4).
+#[test]
+fn path_reads_a_gltf_shot() {
+    let d = dir("path");
+    let (glb, toml) = write_pair(&d);
+    let gltf_toml = d.join("screw.toml");
+    std::fs::write(
+        &gltf_toml,
+        "[gltf]\npath = \"shot.glb\"\n[camera]\nscheme = \"screw\"\n",
+    )
+    .unwrap();
+    let path = |scene: &Path, flags: &[&str]| {
+        let s = scene.display().to_string();
+        let mut args = vec!["path", s.as_str()];
+        args.extend(flags);
+        let r = run(&args);
+        assert!(r.status.success(), "{args:?}: {}", stderr(&r));
+        String::from_utf8(r.stdout).unwrap()
+    };
+    let half = format!("{:?}", f64::from(T1) / 2.0);
+    for flags in [
+        vec![],
+        vec!["--json"],
+        vec!["--scheme", "screw", "--times", "0,0.01,0.04", "--json"],
+    ] {
+        assert_eq!(path(&glb, &flags), path(&toml, &flags), "{flags:?}");
+    }
+    assert_eq!(
+        path(&gltf_toml, &["--json"]),
+        path(&toml, &["--scheme", "screw", "--json"])
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&path(&glb, &["--times", &half, "--json"])).unwrap();
+    assert_eq!(json["scheme"], "trs-slerp");
+    let rows = &json["samples"][0]["camera_to_world"];
+    for (r, want) in [0.75, 0.5, 4.0].into_iter().enumerate() {
+        let got = rows[r][3].as_f64().unwrap();
+        assert!((got - want).abs() < 1e-12, "row {r}: {got}");
+    }
+    let fov = json["samples"][0]["fov"].as_f64().unwrap();
+    assert!((fov - f64::from(YFOV).to_degrees()).abs() < 1e-12, "{fov}");
+}

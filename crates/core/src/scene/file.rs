@@ -56,8 +56,7 @@ pub fn parse_scene_with_warnings(
     text: &str,
     file: &Path,
 ) -> Result<(SceneDesc, Vec<String>), SceneError> {
-    let has_gltf = toml::from_str::<toml::Table>(text).is_ok_and(|t| t.contains_key("gltf"));
-    if has_gltf {
+    if has_gltf(text) {
         let raw: RawGltfScene = toml::from_str(text).map_err(|e| toml_error(file, text, e))?;
         return parse_gltf_scene(&raw, text, file);
     }
@@ -67,15 +66,27 @@ pub fn parse_scene_with_warnings(
     Ok((scene, Vec::new()))
 }
 
-/// Parse only the `[camera]` table of scene text (other tables are not checked).
+/// Parse only the `[camera]` table of scene text (other tables are not checked), or,
+/// for a scene with a `[gltf]` table, the camera of the whole scene (the glTF camera with
+/// the `[camera]` overrides, or its own keys).
 ///
 /// # Errors
-/// As [`parse_scene`], for the camera table.
+/// As [`parse_scene`], for the camera table; for a `[gltf]` scene, as
+/// [`parse_scene`].
 pub fn parse_camera(text: &str, file: &Path) -> Result<CameraDesc, SceneError> {
+    if has_gltf(text) {
+        return parse_scene(text, file).map(|s| s.camera);
+    }
     let raw: RawCameraOnly = toml::from_str(text).map_err(|e| toml_error(file, text, e))?;
     camera(&raw.camera)
         .map(|(camera, _)| camera)
         .map_err(|e| locate(file, text, e))
+}
+
+/// Whether scene text has a `[gltf]` table (text that is not TOML has none: serde then
+/// reports the error).
+fn has_gltf(text: &str) -> bool {
+    toml::from_str::<toml::Table>(text).is_ok_and(|t| t.contains_key("gltf"))
 }
 
 fn read(file: &Path) -> Result<String, SceneError> {
@@ -115,11 +126,16 @@ pub fn load_scene_with_warnings(file: &Path) -> Result<(SceneDesc, Vec<String>),
     parse_scene_with_warnings(&read(file)?, file)
 }
 
-/// Read a scene file and parse only its `[camera]` table.
+/// Read a scene file and parse only its `[camera]` table ([`parse_camera`]), or the
+/// camera of a `.gltf`/`.glb` shot on its own (as [`load_scene`] reads it).
 ///
 /// # Errors
-/// [`SceneError::Io`] when the file cannot be read, else as [`parse_camera`].
+/// [`SceneError::Io`] when a scene file cannot be read, else as [`parse_camera`] or, for
+/// a glTF file, [`load_scene`].
 pub fn load_camera(file: &Path) -> Result<CameraDesc, SceneError> {
+    if is_gltf(file) {
+        return load_scene(file).map(|s| s.camera);
+    }
     parse_camera(&read(file)?, file)
 }
 
