@@ -322,3 +322,69 @@ fn path_reads_a_gltf_shot() {
     let fov = json["samples"][0]["fov"].as_f64().unwrap();
     assert!((fov - f64::from(YFOV).to_degrees()).abs() < 1e-12, "{fov}");
 }
+
+/// The aspect rule: the camera's `aspectRatio` is 1.5, so `--size 48x48` (plain and by
+/// frame) and an `[image]` of 48x48 are refused with exit 2 naming the camera object and
+/// the sizes that fit, and nothing is written; `--size 48x32` and 72x48 render.
+#[test]
+fn a_size_of_another_shape_than_the_camera_is_refused() {
+    let d = dir("aspect");
+    let (glb, _) = write_pair(&d);
+    let g = glb.display().to_string();
+    let fits = "aspectRatio 1.5 does not fit a 48x48 image beyond rounding to whole pixels: 48x32 or 72x48 would";
+    let refused = |args: &[&str], needle: &str, out: &Path| {
+        let r = run(args);
+        let e = stderr(&r);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {e}");
+        assert!(e.contains(needle), "`{needle}` not in {e}");
+        assert!(e.contains(fits), "{e}");
+        assert!(!out.exists(), "{args:?}: an output was written");
+    };
+    let out = d.join("square.png");
+    let o = out.display().to_string();
+    let camera = format!("--size 48x48: {g}: cameras[0] (node \"Cam\"): ");
+    refused(
+        &["render", &g, "--size", "48x48", "--cpu", "-o", &o],
+        &camera,
+        &out,
+    );
+    let frames = d.join("f_#.png").display().to_string();
+    refused(
+        &[
+            "render", &g, "--size", "48x48", "--frames", "1-2", "-o", &frames,
+        ],
+        &camera,
+        &d.join("f_1.png"),
+    );
+    let toml = d.join("square.toml");
+    std::fs::write(
+        &toml,
+        "[gltf]\npath = \"shot.glb\"\n[image]\nwidth = 48\nheight = 48\n",
+    )
+    .unwrap();
+    let located = format!(
+        "{}:3:1: [image]: {g}: cameras[0] (node \"Cam\"): ",
+        toml.display()
+    );
+    refused(
+        &["render", &toml.display().to_string(), "--cpu", "-o", &o],
+        &located,
+        &out,
+    );
+    for size in ["48x32", "72x48"] {
+        let out = d.join(format!("{size}.png"));
+        let r = run(&[
+            "render",
+            &g,
+            "--size",
+            size,
+            "--spp",
+            "1",
+            "--cpu",
+            "-o",
+            &out.display().to_string(),
+        ]);
+        assert!(r.status.success(), "{size}: {}", stderr(&r));
+        assert!(out.exists());
+    }
+}

@@ -55,6 +55,11 @@ pub(crate) fn apply_overrides(
         scene.camera.lookup = l;
     }
     if let Some((w, h)) = o.size {
+        if let Some(aspect) = &scene.aspect {
+            aspect
+                .check(w, h)
+                .map_err(|e| bad(anyhow::anyhow!("--size {w}x{h}: {e}")))?;
+        }
         scene.image.width = w;
         scene.image.height = h;
     }

@@ -268,6 +268,9 @@ pub struct SceneDesc {
     /// film shutter, [`FilmClock::DEFAULT`] where it names none, `None` where it fixes
     /// one interval (`camera.shutter`) and so has no frames.
     pub film: Option<FilmClock>,
+    /// The aspect ratio every image of the scene must keep: a glTF camera's
+    /// `aspectRatio` ([`CameraAspect`]); `None` for any size.
+    pub aspect: Option<CameraAspect>,
 }
 
 impl SceneDesc {
@@ -279,6 +282,7 @@ impl SceneDesc {
     }
 }
 
+mod aspect;
 mod camera;
 mod check;
 mod error;
@@ -289,6 +293,7 @@ mod object_table;
 mod raw;
 mod shot;
 mod world;
+pub use aspect::{AspectMismatch, CameraAspect};
 pub use file::{
     load_camera, load_scene, load_scene_with_warnings, parse_camera, parse_scene,
     parse_scene_with_warnings, SceneError, MAX_IMAGE_SIDE, MAX_SPP,

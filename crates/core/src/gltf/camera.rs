@@ -16,6 +16,9 @@ use crate::scene::Sun;
 pub struct GltfCamera {
     /// The node that carries it (`nodes[i]`).
     pub node: usize,
+    /// The camera as messages name it: `cameras[i]` and its node, e.g.
+    /// `cameras[0] (node "Camera")` (`(nodes[2])` for a node without a name).
+    pub object: String,
     /// Its keys: one (a static camera, at the shot's start time), or one per key time of
     /// the node's tracks (trs-slerp reproduces them exactly: [`super::animation`]).
     pub keys: Vec<Key>,
@@ -75,8 +78,13 @@ fn camera_of(
             fov_deg,
         })
         .collect();
+    let object = match node.name() {
+        Some(name) => format!("{object} (node {name:?})"),
+        None => format!("{object} (nodes[{}])", node.index()),
+    };
     Ok(GltfCamera {
         node: node.index(),
+        object,
         keys,
         aspect_ratio,
     })

@@ -9,8 +9,10 @@
 //! first key, as `camera.fps = 24` in a scene file); the image's long side 640 px and its
 //! short side from the camera's `aspectRatio` (640×480 without one): width 640 and
 //! height round(640 / a) for a ≥ 1, height 640 and width round(640·a) below. An
-//! `[image]` with one side gives the other from the aspect ratio; with both, they are
-//! taken as given (the vertical fov holds, so a wider image sees more at the sides).
+//! `[image]` with one side gives the other from the aspect ratio; with both, they must
+//! keep it to whole pixels ([`CameraAspect`], the aspect rule), or the scene is refused
+//! naming the camera and the sizes that fit. The scene keeps the rule
+//! ([`SceneDesc::aspect`]) for sizes given later (`--size`).
 
 use std::path::Path;
 
@@ -20,7 +22,7 @@ use super::camera::{camera_with_keys, keys};
 use super::error::{locate, Located, SceneError};
 use super::raw::{RawCamera, RawGltf, RawGltfScene, RawKeys};
 use super::world::{image, world, RawWorld};
-use super::{ImageSettings, SceneDesc};
+use super::{CameraAspect, ImageSettings, SceneDesc};
 use crate::gltf::{read_gltf, GltfError};
 
 /// The frame rate of a glTF shot whose scene file gives neither `camera.fps` nor
@@ -30,15 +32,28 @@ pub const GLTF_DEFAULT_FPS: f64 = 24.0;
 /// The image's long side when the scene file gives no size, pixels.
 const LONG_SIDE: u32 = 640;
 
-/// The image size from the aspect ratio as the module docs state.
-fn sized(mut image: ImageSettings, raw: &RawGltfScene, aspect: Option<f64>) -> ImageSettings {
+/// The image size from the camera's aspect ratio as the module docs state; an `[image]`
+/// with both sides must keep it ([`CameraAspect::check`]).
+fn sized(
+    mut image: ImageSettings,
+    raw: &RawGltfScene,
+    aspect: Option<&CameraAspect>,
+) -> Result<ImageSettings, Located> {
     let given = raw.image.as_ref().map_or((false, false), |i| {
         (i.get_ref().width.is_some(), i.get_ref().height.is_some())
     });
-    let Some(a) = aspect else { return image };
+    let Some(aspect) = aspect else {
+        return Ok(image);
+    };
+    let a = aspect.ratio;
     let side = |x: f64| (x.round() as u32).clamp(1, super::MAX_IMAGE_SIDE);
     match given {
-        (true, true) => {}
+        (true, true) => {
+            let span = raw.image.as_ref().map_or(0..0, Spanned::span);
+            aspect
+                .check(image.width, image.height)
+                .map_err(|e| Located::new(span, format!("[image]: {e}")))?;
+        }
         (true, false) => image.height = side(f64::from(image.width) / a),
         (false, true) => image.width = side(f64::from(image.height) * a),
         (false, false) if a >= 1.0 => {
@@ -50,7 +65,7 @@ fn sized(mut image: ImageSettings, raw: &RawGltfScene, aspect: Option<f64>) -> I
             image.width = side(f64::from(LONG_SIDE) * a);
         }
     }
-    image
+    Ok(image)
 }
 
 /// The scene of a `[gltf]` scene file (`dir` its folder), and the glTF's warnings.
@@ -69,7 +84,13 @@ fn build(raw: &RawGltfScene, dir: &Path) -> Result<(SceneDesc, Vec<String>), Sce
     let own_keys = c.keys.clone();
     let aspect = match &own_keys {
         Some(_) => None,
-        None => shot.camera.as_ref().and_then(|k| k.aspect_ratio),
+        None => shot.camera.as_ref().and_then(|k| {
+            k.aspect_ratio.map(|ratio| CameraAspect {
+                file: path.clone(),
+                camera: k.object.clone(),
+                ratio,
+            })
+        }),
     };
     let (camera, film) = match own_keys {
         Some(k) => camera_with_keys(&c, rc.span(), || keys(&k)).map_err(SceneOrLocated::Located)?,
@@ -95,16 +116,18 @@ fn build(raw: &RawGltfScene, dir: &Path) -> Result<(SceneDesc, Vec<String>), Sce
         dir,
     )
     .map_err(SceneOrLocated::Located)?;
+    let image = sized(image, raw, aspect.as_ref()).map_err(SceneOrLocated::Located)?;
     let mut meshes = shot.meshes;
     meshes.extend(w.meshes);
     let scene = SceneDesc {
-        image: sized(image, raw, aspect),
+        image,
         camera,
         meshes,
         sun: w.sun.or(shot.sun),
         area_lights: w.area_lights,
         sky: w.sky,
         film,
+        aspect,
     };
     Ok((scene, shot.warnings))
 }
@@ -242,6 +265,49 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
+    }
+
+    /// The aspect rule: an `[image]` with both sides keeps the camera's `aspectRatio` to
+    /// whole pixels or is refused at the `[image]` table, naming the glTF camera and the
+    /// sizes that fit; the scene carries the rule for later sizes; own keys lift it.
+    #[test]
+    fn an_image_of_another_shape_than_the_camera_is_refused() {
+        let f = shot("aspect.glb", ", \"aspectRatio\": 1.5", true);
+        let dir = f.parent().unwrap();
+        let toml = dir.join("aspect.toml");
+        let scene =
+            |size: &str| format!("[gltf]\npath = \"aspect.glb\"\n[image]\n{size}\nspp = 2\n");
+        match parse_scene(&scene("width = 100\nheight = 100"), &toml) {
+            Err(SceneError::At { line, message, .. }) => {
+                assert_eq!(line, 3, "{message}");
+                let want = format!(
+                    "[image]: {}: cameras[0] (node \"Cam\"): aspectRatio 1.5 does not fit a 100x100 image beyond rounding to whole pixels: 100x67 or 150x100 would",
+                    f.display()
+                );
+                assert!(message.starts_with(&want), "{message}");
+            }
+            other => panic!("{other:?}"),
+        }
+        // 100/1.5 = 66.67: 67 fits, 66 does not; 150x100 is exact.
+        assert!(parse_scene(&scene("width = 100\nheight = 66"), &toml).is_err());
+        for (w, h) in [(100, 67), (150, 100)] {
+            let s = parse_scene(&scene(&format!("width = {w}\nheight = {h}")), &toml).unwrap();
+            assert_eq!((s.image.width, s.image.height), (w, h));
+            let a = s.aspect.expect("the glTF camera's aspect");
+            assert_eq!((a.ratio, a.file.as_path()), (1.5, f.as_path()));
+            assert_eq!(a.camera, "cameras[0] (node \"Cam\")");
+        }
+        // No aspectRatio, or the scene's own keys: any size.
+        let free = shot("aspect-free.glb", "", true);
+        let text = "[gltf]\npath = \"aspect-free.glb\"\n[image]\nwidth = 100\nheight = 100\n";
+        let free_toml = free.parent().unwrap().join("aspect.toml");
+        assert_eq!(parse_scene(text, &free_toml).unwrap().aspect, None);
+        let own = format!("{}[camera]\n[[camera.keys]]\ntime = 0.0\neye = [0.0, 0.0, 9.0]\nlook = [0.0, 0.0, 0.0]\nup = [0.0, 1.0, 0.0]\nfov = 30.0\n", scene("width = 100\nheight = 100"));
+        let s = parse_scene(&own, &toml).unwrap();
+        assert_eq!(
+            ((s.image.width, s.image.height), s.aspect),
+            ((100, 100), None)
+        );
     }
 
     #[test]

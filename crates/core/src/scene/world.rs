@@ -63,6 +63,7 @@ pub(super) fn scene(raw: &RawScene, dir: &Path) -> Result<SceneDesc, Located> {
         area_lights: w.area_lights,
         sky: w.sky,
         film,
+        aspect: None,
     })
 }
 
