@@ -4,10 +4,13 @@
 //! A frame of a shot ([`SceneDesc::at_frame`]) changes the camera's shutter and the seed,
 //! never the meshes. So the meshes' triangles are read from their files once; each moving
 //! mesh's object-space tree ([`Blas`]), a function of its triangles alone, is built once;
-//! and the static tree, a function of the static triangles and of the render origin (the
-//! triangles are stored as `(vertex − origin)` rounded to f32), is built again only when
-//! the origin changes: a locked-off or panning camera (the eye still) keeps one origin,
-//! bit for bit, over the shot, a travelling eye gives every frame its own. Everything
+//! and the static tree, a pure function of the static triangles in render space (each
+//! vertex minus the render origin in f64, rounded to f32: [`render_triangles`]), is
+//! built again only when those f32 triangles change. Each frame computes them for its
+//! own origin and compares them, bit for bit, with the kept tree's: a locked-off or
+//! panning camera (the eye still, its origin equal or a few f64 ulps away through the
+//! path's interpolation) keeps one tree over the shot, a travelling eye moves every
+//! vertex and builds one a frame. Everything
 //! that depends on the frame (the origin, the lights relative to it, the object tables
 //! and the instances' boxes, the top level) is made for each frame as [`Scene::load`]
 //! makes it, so a frame is the same scene, bit for bit, whether it is made alone or after
@@ -23,7 +26,9 @@ use shutter_core::{Aabb, TransformPath};
 
 use crate::error::RenderError;
 use crate::instance::{to_f32, Blas, Instance};
-use crate::scene::{default_build_params, mesh_triangles, static_tree, Lighting, Material, Scene};
+use crate::scene::{
+    default_build_params, mesh_triangles, render_triangles, Lighting, Material, Scene,
+};
 use crate::tlas::Tlas;
 
 /// The meshes of a shot as read, with the trees that its frames share: call
@@ -40,8 +45,9 @@ pub struct ShotGeometry {
     read: Option<ReadMeshes>,
     /// The object-space tree of each moving mesh that owns one, by mesh index.
     blases: Vec<Option<Blas>>,
-    /// The static tree of the last render origin, with that origin's bits.
-    static_tree: Option<([u64; 3], Blas)>,
+    /// The static tree of the last frame, with the render-space triangles it was built
+    /// over.
+    static_tree: Option<(Vec<obvhs::triangle::Triangle>, Blas)>,
     /// How many static trees have been built (for the tests of the reuse).
     static_builds: usize,
 }
@@ -74,8 +80,9 @@ impl ShotGeometry {
 
     /// The scene of `desc`, bit for bit [`Scene::load`]`(desc)`, reusing what an earlier
     /// call read and built for the same meshes (module docs): the triangles as read, the
-    /// moving meshes' object-space trees, and the static tree when `desc`'s render
-    /// origin ([`CameraDesc::render_origin`]) is the same bits as the last one's.
+    /// moving meshes' object-space trees, and the static tree when the static triangles
+    /// in the render space of `desc`'s origin ([`CameraDesc::render_origin`]) are the
+    /// same f32 bits as the last call's.
     /// [`Scene::build_time`] counts the trees built by this call only.
     ///
     /// [`CameraDesc::render_origin`]: shutter_core::scene::CameraDesc::render_origin
@@ -95,19 +102,14 @@ impl ShotGeometry {
             empty => empty.insert(read_meshes(&desc.meshes)?),
         };
         let origin = desc.camera.render_origin();
-        let bits = origin.to_array().map(f64::to_bits);
+        let render = render_triangles(&read.world, &read.material, read.materials.len(), origin)?;
         let (tree, build_time) = match &self.static_tree {
-            Some((b, tree)) if *b == bits => (tree.clone(), Duration::ZERO),
+            Some((kept, tree)) if same_bits(kept, &render) => (tree.clone(), Duration::ZERO),
             _ => {
-                let (tree, time) = static_tree(
-                    &read.world,
-                    &read.material,
-                    read.materials.len(),
-                    origin,
-                    default_build_params(),
-                )?;
+                let material = &read.material;
+                let (tree, time) = Blas::build(&render, |i| material[i], default_build_params())?;
                 self.static_builds += 1;
-                self.static_tree = Some((bits, tree.clone()));
+                self.static_tree = Some((render, tree.clone()));
                 (tree, time)
             }
         };
@@ -190,6 +192,14 @@ fn read_meshes(meshes: &[MeshDesc]) -> Result<ReadMeshes, RenderError> {
         }
     }
     Ok(read)
+}
+
+/// Whether two lists of f32 triangles are the same bits (so `-0.0` and `0.0` differ, as
+/// they may in a tree's bounds).
+fn same_bits(a: &[obvhs::triangle::Triangle], b: &[obvhs::triangle::Triangle]) -> bool {
+    let bits =
+        |t: &obvhs::triangle::Triangle| [t.v0, t.v1, t.v2].map(|v| v.to_array().map(f32::to_bits));
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| bits(x) == bits(y))
 }
 
 /// Whether a mesh moves during the shutter (keys that are not all the same).
@@ -329,7 +339,8 @@ mod tests {
 
     #[test]
     fn a_still_eye_builds_the_static_tree_once_and_each_frame_is_a_fresh_load() {
-        // A pan: the eye holds, the view turns, so every frame's origin is the eye.
+        // A pan: the eye holds, the view turns, so every frame's origin is the eye (to
+        // the f64 rounding of the path's interpolation, far below the f32 triangles').
         let pan = format!(
             "{}{}",
             key(0.0, [0.5, 1.0, 6.0], [-1.0, 0.0, 0.0]),
@@ -347,6 +358,25 @@ mod tests {
             key(1.0, [1.0, 1.0, 6.0], [0.0, 0.0, 0.0])
         );
         frames_match(&shot("truck", &truck), 4);
+    }
+
+    /// The key is the render-space triangles, not the origin: an eye 1e-12 away (another
+    /// origin, the same f32 vertices) keeps the tree, one 1e-3 away builds another; each
+    /// scene equals its fresh load.
+    #[test]
+    fn an_origin_that_leaves_the_f32_triangles_alone_keeps_the_tree() {
+        let mut store = ShotGeometry::new();
+        for (x, builds) in [(0.5, 1), (0.5 + 1e-12, 1), (0.5 + 1e-3, 2)] {
+            let desc = shot("nudge", &key(0.0, [x, 1.0, 6.0], [0.0, 0.0, 0.0]));
+            assert_eq!(desc.camera.render_origin().x, x);
+            let kept = store.scene(&desc).unwrap();
+            assert_eq!(store.static_tree_builds(), builds, "eye x = {x}");
+            assert_eq!(
+                fields(kept),
+                fields(Scene::load(&desc).unwrap()),
+                "eye x = {x}"
+            );
+        }
     }
 
     #[test]

@@ -131,19 +131,14 @@ impl Scene {
         origin: DVec3,
         params: BvhBuildParams,
     ) -> Result<Scene, RenderError> {
-        let (blas, build_time) = static_tree(
-            triangles,
-            triangle_material,
-            materials.len(),
-            origin,
-            params,
-        )?;
+        let render = render_triangles(triangles, triangle_material, materials.len(), origin)?;
+        let (blas, build_time) = Blas::build(&render, |i| triangle_material[i], params)?;
         Ok(Scene::with_static_tree(
             blas, build_time, materials, lighting, origin,
         ))
     }
 
-    /// The scene of a static tree built by [`static_tree`] for `origin`: materials and
+    /// The scene of a static tree built over [`render_triangles`] for `origin`: materials and
     /// lights packed, lights relative to `origin`, and no instances.
     pub(crate) fn with_static_tree(
         blas: Blas,
@@ -260,21 +255,20 @@ impl Scene {
     }
 }
 
-/// The static tree of world-space `triangles` (each with an index into `material_count`
-/// materials) in the render space of `origin`: each vertex minus `origin` in f64, rounded
-/// to f32, then the CWBVH with the triangles in leaf order; with the build's wall time.
-/// A pure function of its arguments, so a tree built once serves every frame whose
-/// origin is the same bits ([`crate::ShotGeometry`]).
+/// World-space `triangles` (each with an index into `material_count` materials) in the
+/// render space of `origin`: each vertex minus `origin` in f64, rounded to f32. The
+/// static tree is [`Blas::build`] over them, a pure function of these f32 triangles (and
+/// the materials and build preset), so a tree built once serves every frame whose
+/// render-space triangles are the same bits ([`crate::ShotGeometry`]).
 ///
 /// # Errors
-/// As [`Scene::from_triangles`].
-pub(crate) fn static_tree(
+/// As [`Scene::from_triangles`], for the triangles and their materials.
+pub(crate) fn render_triangles(
     triangles: &[[DVec3; 3]],
     triangle_material: &[u32],
     material_count: usize,
     origin: DVec3,
-    params: BvhBuildParams,
-) -> Result<(Blas, Duration), RenderError> {
+) -> Result<Vec<obvhs::triangle::Triangle>, RenderError> {
     if triangles.len() != triangle_material.len() {
         return Err(RenderError::Scene(format!(
             "{} triangles but {} material indices",
@@ -302,15 +296,14 @@ pub(crate) fn static_tree(
         }
     }
     // Render space: subtract the origin in f64, then round to f32.
-    let render: Vec<obvhs::triangle::Triangle> = triangles
+    Ok(triangles
         .iter()
         .map(|t| obvhs::triangle::Triangle {
             v0: Vec3A::from((t[0] - origin).as_vec3()),
             v1: Vec3A::from((t[1] - origin).as_vec3()),
             v2: Vec3A::from((t[2] - origin).as_vec3()),
         })
-        .collect();
-    Blas::build(&render, |i| triangle_material[i], params)
+        .collect())
 }
 
 /// Levels below the root of a CWBVH (0 for a single node or an empty tree): the most
