@@ -12,7 +12,8 @@ use shutter_core::scene::{self, MeshSource, SceneDesc, Sun, WindowTable};
 use shutter_core::{Aabb, PathError, TransformPath};
 
 use crate::error::RenderError;
-use crate::instance::{to_f32, Blas, Instance, Window};
+use crate::geometry::ShotGeometry;
+use crate::instance::{Blas, Instance};
 use crate::layout::{self, Triangle, STACK_SIZE};
 use crate::tlas::Tlas;
 
@@ -68,7 +69,7 @@ pub struct Scene {
     /// The top level: the static tree (when it has triangles), then a tree over the
     /// instances' motion boxes.
     pub(crate) tlas: Tlas,
-    build_time: Duration,
+    pub(crate) build_time: Duration,
 }
 
 impl Scene {
@@ -87,11 +88,11 @@ impl Scene {
     /// file cannot be read or parsed, has no faces, or has NaN/inf vertices, and for a
     /// moving mesh under `lookup = "exact"` (objects are looked up in tables only);
     /// `RenderError::Camera` when an object table is refused.
+    ///
+    /// The frames of a shot take [`ShotGeometry::scene`] instead: the same scene, with
+    /// the meshes read and the trees that do not depend on the frame built once.
     pub fn load(desc: &SceneDesc) -> Result<Scene, RenderError> {
-        let (w, h) = (desc.image.width, desc.image.height);
-        Scene::load_with_windows(desc, |_, motion, object| {
-            desc.camera.object_tables(motion, object, w, h)
-        })
+        ShotGeometry::new().scene(desc)
     }
 
     /// [`Scene::load`] with the windows and object tables of each moving mesh from
@@ -107,150 +108,9 @@ impl Scene {
     /// tile the shutter in time order.
     pub fn load_with_windows(
         desc: &SceneDesc,
-        mut windows: impl FnMut(usize, &TransformPath, &Aabb) -> Result<Vec<WindowTable>, PathError>,
+        windows: impl FnMut(usize, &TransformPath, &Aabb) -> Result<Vec<WindowTable>, PathError>,
     ) -> Result<Scene, RenderError> {
-        let origin = desc.camera.render_origin();
-        let mut triangles = Vec::new();
-        let mut triangle_material = Vec::new();
-        let mut static_input = Vec::new();
-        let mut materials = Vec::new();
-        let mut moving = Vec::new();
-        let mut input = 0u32;
-        for (mi, mesh) in desc.meshes.iter().enumerate() {
-            let tris = mesh_triangles(&mesh.source)?;
-            materials.push(Material {
-                albedo: mesh.albedo,
-                emission: mesh.emission,
-            });
-            if let Some(motion) = mesh.motion.as_ref().filter(|p| !p.is_static()) {
-                let first = input;
-                input += tris.len() as u32;
-                moving.push((mi, motion, tris, first));
-                continue;
-            }
-            for &[a, b, c] in tris.iter() {
-                let m = &mesh.world_from_object;
-                let w = [
-                    m.transform_point3(a),
-                    m.transform_point3(b),
-                    m.transform_point3(c),
-                ];
-                if w.iter().any(|p| !p.is_finite()) {
-                    return Err(RenderError::Mesh {
-                        path: mesh.source.name().to_path_buf(),
-                        line: None,
-                        message: "a vertex is not finite after world_from_object".into(),
-                    });
-                }
-                triangles.push(w);
-                triangle_material.push(mi as u32);
-                static_input.push(input);
-                input += 1;
-            }
-        }
-        let lighting = Lighting {
-            sun: desc.sun,
-            area_lights: desc.area_lights.clone(),
-            sky: desc.sky,
-        };
-        let mut scene = Scene::from_triangles(
-            &triangles,
-            &triangle_material,
-            &materials,
-            &lighting,
-            origin,
-        )?;
-        if !moving.is_empty() {
-            for slot in &mut scene.original {
-                *slot = static_input[*slot as usize];
-            }
-            for (mi, motion, tris, first) in moving {
-                scene.add_instance(desc, mi, motion, &tris, first, &mut windows)?;
-            }
-            let boxes: Vec<_> = scene
-                .instances
-                .iter()
-                .map(|i| (i.bounds_min, i.bounds_max))
-                .collect();
-            scene.tlas = Tlas::build(&boxes, !scene.triangles.is_empty());
-        }
-        Ok(scene)
-    }
-
-    /// Add moving mesh `mi` of `desc` as one instance per window of its path (from
-    /// `windows`): its file's BLAS (built on first use), each window's object table and
-    /// motion bounds; its triangles `tris` (object space) are inputs `first`,
-    /// `first + 1`, …, in every window's slots.
-    fn add_instance(
-        &mut self,
-        desc: &SceneDesc,
-        mi: usize,
-        motion: &TransformPath,
-        tris: &[[DVec3; 3]],
-        first: u32,
-        windows: &mut impl FnMut(usize, &TransformPath, &Aabb) -> Result<Vec<WindowTable>, PathError>,
-    ) -> Result<(), RenderError> {
-        let mesh = &desc.meshes[mi];
-        let shared = desc.meshes[..mi]
-            .iter()
-            .position(|m| {
-                m.motion.as_ref().is_some_and(|p| !p.is_static())
-                    && m.source.same_data(&mesh.source)
-            })
-            // An instance's material is its mesh's index.
-            .and_then(|k| self.instances.iter().find(|i| i.material == k as u32));
-        let blas = match shared {
-            Some(instance) => instance.blas,
-            None => {
-                let (blas, time) = Blas::build(&to_f32(tris), |_| 0, default_build_params())?;
-                self.build_time += time;
-                self.blases.push(blas);
-                self.blases.len() - 1
-            }
-        };
-        let object = Aabb::of_points(self.blases[blas].triangles.iter().flat_map(|t| {
-            let v0 = glam::Vec3::from_array(t.v0);
-            [
-                v0,
-                v0 + glam::Vec3::from_array(t.e1),
-                v0 + glam::Vec3::from_array(t.e2),
-            ]
-            .map(|v| v.as_dvec3())
-        }));
-        let tables = windows(mi, motion, &object)?;
-        let shutter = (desc.camera.shutter.open, desc.camera.shutter.close);
-        let error = |message: String| RenderError::Mesh {
-            path: mesh.source.name().to_path_buf(),
-            line: None,
-            message,
-        };
-        if !tiles_the_shutter(&tables, shutter) {
-            let spans: Vec<_> = tables.iter().map(|w| [w.open, w.close]).collect();
-            return Err(error(format!(
-                "its windows {spans:?} do not tile the shutter [{}, {}] in time order",
-                shutter.0, shutter.1
-            )));
-        }
-        debug_assert_eq!(self.blases[blas].original.len(), tris.len());
-        // Every window has its own slots: all of them must stay below LIGHT_HIT_BIT.
-        let slots = self.original.len() as u64 + (tables.len() * tris.len()) as u64;
-        if slots >= u64::from(layout::LIGHT_HIT_BIT) {
-            return Err(error(format!(
-                "{} windows of {} triangles: too many slots",
-                tables.len(),
-                tris.len()
-            )));
-        }
-        for (k, w) in tables.iter().enumerate() {
-            let window = Window::new(k, tables.len(), (w.open, w.close), shutter);
-            let slot_base = self.original.len() as u32;
-            let instance = Instance::new(blas, slot_base, mi as u32, (&w.table, window), &object, self.origin)
-                .ok_or_else(|| error("a moving mesh cannot use lookup `exact`: object matrices are looked up in tables; use lookup `nearest` or `linear`".into()))?;
-            let original = &self.blases[blas].original;
-            self.original.extend(original.iter().map(|&i| first + i));
-            self.instances.push(instance);
-        }
-        Ok(())
+        ShotGeometry::new().scene_with_windows(desc, windows)
     }
 
     /// Build a scene from world-space triangles, each with an index into `materials`,
@@ -291,43 +151,22 @@ impl Scene {
         origin: DVec3,
         params: BvhBuildParams,
     ) -> Result<Scene, RenderError> {
-        if triangles.len() != triangle_material.len() {
-            return Err(RenderError::Scene(format!(
-                "{} triangles but {} material indices",
-                triangles.len(),
-                triangle_material.len()
-            )));
-        }
-        if triangles.len() >= (u32::MAX / 2) as usize {
-            return Err(RenderError::Scene(format!(
-                "{} triangles: too many",
-                triangles.len()
-            )));
-        }
-        for (i, t) in triangles.iter().enumerate() {
-            if t.iter().any(|p| !p.is_finite()) {
-                return Err(RenderError::Scene(format!(
-                    "triangle {i} has a non-finite vertex: {t:?}"
-                )));
-            }
-            if triangle_material[i] as usize >= materials.len() {
-                return Err(RenderError::Scene(format!(
-                    "triangle {i} uses material {} of {}",
-                    triangle_material[i],
-                    materials.len()
-                )));
-            }
-        }
-        // Render space: subtract the origin in f64, then round to f32.
-        let render: Vec<obvhs::triangle::Triangle> = triangles
-            .iter()
-            .map(|t| obvhs::triangle::Triangle {
-                v0: Vec3A::from((t[0] - origin).as_vec3()),
-                v1: Vec3A::from((t[1] - origin).as_vec3()),
-                v2: Vec3A::from((t[2] - origin).as_vec3()),
-            })
-            .collect();
+        let render = render_triangles(triangles, triangle_material, materials.len(), origin)?;
         let (blas, build_time) = Blas::build(&render, |i| triangle_material[i], params)?;
+        Ok(Scene::with_static_tree(
+            blas, build_time, materials, lighting, origin,
+        ))
+    }
+
+    /// The scene of a static tree built over [`render_triangles`] for `origin`: materials and
+    /// lights packed, lights relative to `origin`, and no instances.
+    pub(crate) fn with_static_tree(
+        blas: Blas,
+        build_time: Duration,
+        materials: &[Material],
+        lighting: &Lighting,
+        origin: DVec3,
+    ) -> Scene {
         let Blas {
             bvh,
             triangles: gpu_triangles,
@@ -362,7 +201,7 @@ impl Scene {
             )
         });
         let tlas = Tlas::build(&[], !gpu_triangles.is_empty());
-        Ok(Scene {
+        Scene {
             origin,
             bvh,
             triangles: gpu_triangles,
@@ -375,7 +214,7 @@ impl Scene {
             instances: Vec::new(),
             tlas,
             build_time,
-        })
+        }
     }
 
     /// Number of triangles (BVH slots; equal to the input count without spatial splits).
@@ -383,8 +222,7 @@ impl Scene {
         self.triangles.len()
     }
 
-    /// Number of instances over object-space BVHs: one per moving mesh and window of its
-    /// shutter (one window for a continuous path).
+    /// Number of moving meshes (instances over object-space BVHs).
     pub fn instance_count(&self) -> usize {
         self.instances.len()
     }
@@ -439,7 +277,7 @@ impl Scene {
 
 /// True when `windows` tile [open, close]: at least one, the first opening at `open`,
 /// each closing where the next opens, none backwards, the last closing at `close`.
-fn tiles_the_shutter(windows: &[WindowTable], (open, close): (f64, f64)) -> bool {
+pub(crate) fn tiles_the_shutter(windows: &[WindowTable], (open, close): (f64, f64)) -> bool {
     let (Some(first), Some(last)) = (windows.first(), windows.last()) else {
         return false;
     };
@@ -447,6 +285,57 @@ fn tiles_the_shutter(windows: &[WindowTable], (open, close): (f64, f64)) -> bool
         && last.close == close
         && windows.iter().all(|w| w.open <= w.close)
         && windows.windows(2).all(|p| p[0].close == p[1].open)
+}
+
+/// World-space `triangles` (each with an index into `material_count` materials) in the
+/// render space of `origin`: each vertex minus `origin` in f64, rounded to f32. The
+/// static tree is [`Blas::build`] over them, a pure function of these f32 triangles (and
+/// the materials and build preset), so a tree built once serves every frame whose
+/// render-space triangles are the same bits ([`crate::ShotGeometry`]).
+///
+/// # Errors
+/// As [`Scene::from_triangles`], for the triangles and their materials.
+pub(crate) fn render_triangles(
+    triangles: &[[DVec3; 3]],
+    triangle_material: &[u32],
+    material_count: usize,
+    origin: DVec3,
+) -> Result<Vec<obvhs::triangle::Triangle>, RenderError> {
+    if triangles.len() != triangle_material.len() {
+        return Err(RenderError::Scene(format!(
+            "{} triangles but {} material indices",
+            triangles.len(),
+            triangle_material.len()
+        )));
+    }
+    if triangles.len() >= (u32::MAX / 2) as usize {
+        return Err(RenderError::Scene(format!(
+            "{} triangles: too many",
+            triangles.len()
+        )));
+    }
+    for (i, t) in triangles.iter().enumerate() {
+        if t.iter().any(|p| !p.is_finite()) {
+            return Err(RenderError::Scene(format!(
+                "triangle {i} has a non-finite vertex: {t:?}"
+            )));
+        }
+        if triangle_material[i] as usize >= material_count {
+            return Err(RenderError::Scene(format!(
+                "triangle {i} uses material {} of {}",
+                triangle_material[i], material_count
+            )));
+        }
+    }
+    // Render space: subtract the origin in f64, then round to f32.
+    Ok(triangles
+        .iter()
+        .map(|t| obvhs::triangle::Triangle {
+            v0: Vec3A::from((t[0] - origin).as_vec3()),
+            v1: Vec3A::from((t[1] - origin).as_vec3()),
+            v2: Vec3A::from((t[2] - origin).as_vec3()),
+        })
+        .collect())
 }
 
 /// Levels below the root of a CWBVH (0 for a single node or an empty tree): the most
@@ -679,6 +568,26 @@ mod tests {
         }
     }
 
+    #[test]
+    fn quad_triangulates_and_leaves_index_slots() {
+        let p = write(
+            "quad.obj",
+            "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n",
+        );
+        let tris = load_obj_triangles(&p).unwrap();
+        assert_eq!(tris.len(), 2);
+        let m = [Material {
+            albedo: DVec3::ONE,
+            emission: DVec3::ZERO,
+        }];
+        let s =
+            Scene::from_triangles(&tris, &[0, 0], &m, &Lighting::default(), DVec3::ZERO).unwrap();
+        assert_eq!(s.triangle_count(), 2);
+        let mut o = s.original.clone();
+        o.sort();
+        assert_eq!(o, vec![0, 1]);
+    }
+
     /// A quad held at x = −5 over [0, ½) and at x = +5 over [½, 1] (two windows of
     /// static tables): two instances over one BLAS, each with its own slots (mapping to
     /// the same inputs) and the box of its own placement only; a ray down −y at x = ±5
@@ -745,25 +654,5 @@ mod tests {
         assert_eq!((hit(-5.0, 0.5), hit(5.0, 0.5)), (None, Some(2)));
         assert_eq!((hit(-5.0, 1.0), hit(5.0, 1.0)), (None, Some(2)));
         assert_eq!((hit(-5.0, 0.0), hit(5.0, 0.0)), (Some(0), None));
-    }
-
-    #[test]
-    fn quad_triangulates_and_leaves_index_slots() {
-        let p = write(
-            "quad.obj",
-            "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n",
-        );
-        let tris = load_obj_triangles(&p).unwrap();
-        assert_eq!(tris.len(), 2);
-        let m = [Material {
-            albedo: DVec3::ONE,
-            emission: DVec3::ZERO,
-        }];
-        let s =
-            Scene::from_triangles(&tris, &[0, 0], &m, &Lighting::default(), DVec3::ZERO).unwrap();
-        assert_eq!(s.triangle_count(), 2);
-        let mut o = s.original.clone();
-        o.sort();
-        assert_eq!(o, vec![0, 1]);
     }
 }
