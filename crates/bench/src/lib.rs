@@ -52,7 +52,9 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 
 pub use config::Config;
+pub use gpu::GpuBench;
 pub use results::{GpuResults, Results, Section, CONTENDED};
+pub use throughput::{breakdowns as lit_kernel_breakdowns, ThroughputConfig};
 
 /// What one run of the benchmark does (the flags of `shutter bench`).
 #[derive(Clone, Debug)]

@@ -300,6 +300,22 @@ impl Setup<'_> {
     }
 
     /// The dragon in a box of walls lit by one area light.
+    /// The lit-kernel breakdowns: the lit box, then the peer scene.
+    fn breakdowns(&self, assets: &Path, md: &mut String, box_scene: &Scene) -> Result<()> {
+        let lit = self.cfg.settings(BREAKDOWN_SPP);
+        let title = format!("lit box around {}", self.mesh_name);
+        crate::breakdown::write(
+            self.g,
+            md,
+            &title,
+            box_scene,
+            &self.still,
+            &lit,
+            self.cfg.shade_rounds,
+        )?;
+        peer_breakdown(self.g, assets, self.cfg, md)
+    }
+
     fn box_scene(&self) -> Result<Scene> {
         let (lo, hi) = (DVec3::new(-5.0, 1.05, -5.0), DVec3::new(5.0, 7.0, 10.0));
         let mut tris = self.dragon.clone();
@@ -449,45 +465,61 @@ impl Setup<'_> {
 /// When the mesh does not load, a scene cannot be built or a render fails.
 pub fn run(g: &GpuBench, assets: &Path, cfg: &ThroughputConfig, md: &mut String) -> Result<()> {
     let _ = writeln!(md, "{}\n", g.gpu.describe());
-    let file = assets.join("meshes").join(cfg.mesh);
-    let mesh = shutter_render::load_obj_triangles(&file)
-        .with_context(|| format!("loading {}", file.display()))?;
-    // The dragon (≈ 0.2 units tall), scaled ×20 to ≈ 4 units, standing on y ≈ 1.05.
-    let to_world = DMat4::from_scale(DVec3::splat(20.0));
-    let dragon: Vec<[DVec3; 3]> = mesh
-        .iter()
-        .map(|t| t.map(|p| to_world.transform_point3(p)))
-        .collect();
-    let centre = DVec3::new(-0.2, 2.5, -0.2);
-    let eye = centre + DVec3::new(0.0, 0.8, 8.0);
-    let setup = Setup {
-        g,
-        cfg,
-        mesh_name: cfg.mesh.trim_end_matches(".obj"),
-        dragon,
-        eye,
-        centre,
-        still: look_camera(cfg, eye, eye, centre, Lookup::Nearest, 1)?,
-    };
+    let setup = setup(g, assets, cfg)?;
     setup.presets(md)?;
     let scene = setup.dragon_scene(shutter_render::default_build_params())?;
     setup.primary(md, &scene)?;
     let box_scene = setup.box_scene()?;
     setup.direct(md, &box_scene)?;
-    let lit = cfg.settings(BREAKDOWN_SPP);
-    let title = format!("lit box around {}", setup.mesh_name);
-    crate::breakdown::write(
-        g,
-        md,
-        &title,
-        &box_scene,
-        &setup.still,
-        &lit,
-        cfg.shade_rounds,
-    )?;
-    peer_breakdown(g, assets, cfg, md)?;
+    setup.breakdowns(assets, md, &box_scene)?;
     mitsuba(md);
     setup.lookup(md, &box_scene, &scene)
+}
+
+/// The dragon of `cfg` in world space, placed as the Stanford dragon: ×20 (≈ 4 units
+/// tall), standing on y ≈ 1.05.
+fn load_dragon(assets: &Path, cfg: &ThroughputConfig) -> Result<Vec<[DVec3; 3]>> {
+    let file = assets.join("meshes").join(cfg.mesh);
+    let mesh = shutter_render::load_obj_triangles(&file)
+        .with_context(|| format!("loading {}", file.display()))?;
+    let to_world = DMat4::from_scale(DVec3::splat(20.0));
+    Ok(mesh
+        .iter()
+        .map(|t| t.map(|p| to_world.transform_point3(p)))
+        .collect())
+}
+
+/// The tables' shared setup: the dragon and the still camera looking at it.
+fn setup<'a>(g: &'a GpuBench, assets: &Path, cfg: &'a ThroughputConfig) -> Result<Setup<'a>> {
+    let centre = DVec3::new(-0.2, 2.5, -0.2);
+    let eye = centre + DVec3::new(0.0, 0.8, 8.0);
+    Ok(Setup {
+        g,
+        cfg,
+        mesh_name: cfg.mesh.trim_end_matches(".obj"),
+        dragon: load_dragon(assets, cfg)?,
+        eye,
+        centre,
+        still: look_camera(cfg, eye, eye, centre, Lookup::Nearest, 1)?,
+    })
+}
+
+/// The lit-kernel breakdowns alone (the lit box, then the peer scene): the part of the
+/// section that `examples/lit-kernel.rs` prints, to measure a kernel change in about a
+/// minute instead of the whole benchmark.
+///
+/// # Errors
+/// As [`run`].
+pub fn breakdowns(
+    g: &GpuBench,
+    assets: &Path,
+    cfg: &ThroughputConfig,
+    md: &mut String,
+) -> Result<()> {
+    let _ = writeln!(md, "{}\n", g.gpu.describe());
+    let setup = setup(g, assets, cfg)?;
+    let box_scene = setup.box_scene()?;
+    setup.breakdowns(assets, md, &box_scene)
 }
 
 /// Mitsuba 3 on the peer scene (issue 13, goal 2) is measured by `scripts/peer-bench`,
