@@ -193,13 +193,13 @@ pub(crate) fn closest_hit(
     time: f32,
 ) -> (f32, u32) {
     let mut best = (tmax, MISS);
-    scene.tlas.walk(origin, direction, tmax, |item, t| {
-        let hit = hit_in_leaf(scene, item, (origin, direction), t, time, false);
+    let mut at = 0;
+    while let Some(item) = scene.tlas.next_leaf(&mut at, origin, direction, best.0) {
+        let hit = hit_in_leaf(scene, item, (origin, direction), best.0, time, false);
         if hit.1 != MISS {
             best = hit;
         }
-        Some(best.0)
-    });
+    }
     best
 }
 
@@ -212,12 +212,14 @@ pub(crate) fn any_hit(
     tmax: f32,
     time: f32,
 ) -> (f32, u32) {
-    let mut found = (tmax, MISS);
-    scene.tlas.walk(origin, direction, tmax, |item, t| {
-        found = hit_in_leaf(scene, item, (origin, direction), t, time, true);
-        (found.1 == MISS).then_some(t)
-    });
-    found
+    let mut at = 0;
+    while let Some(item) = scene.tlas.next_leaf(&mut at, origin, direction, tmax) {
+        let found = hit_in_leaf(scene, item, (origin, direction), tmax, time, true);
+        if found.1 != MISS {
+            return found;
+        }
+    }
+    (tmax, MISS)
 }
 
 /// The material index and the (unnormalised) world-space geometric normal of the

@@ -45,7 +45,9 @@ impl Tlas {
 
     /// Walk the top level for a ray: `visit(item, tmax)` is called for each leaf whose box
     /// the ray meets before the current tmax ([`TLAS_STATIC`] or an instance index), in
-    /// the shader's order; it returns the new tmax, or `None` to stop.
+    /// the shader's order; it returns the new tmax, or `None` to stop. (The tests' view
+    /// of [`Tlas::next_leaf`]; the CPU reference loops over that directly.)
+    #[cfg(test)]
     pub fn walk(
         &self,
         origin: Vec3,
@@ -53,23 +55,45 @@ impl Tlas {
         mut tmax: f32,
         mut visit: impl FnMut(u32, f32) -> Option<f32>,
     ) {
-        let mut i = 0;
-        while let Some(n) = self.nodes.get(i) {
+        let mut at = 0;
+        while let Some(item) = self.next_leaf(&mut at, origin, direction, tmax) {
+            match visit(item, tmax) {
+                Some(t) => tmax = t,
+                None => return,
+            }
+        }
+    }
+
+    /// The next leaf at or after node `*at` whose box the ray meets before `tmax`
+    /// ([`TLAS_STATIC`] is met without a test), `*at` moved past it; `None` at the end.
+    /// A met inner node goes on to its first child (the next node), anything else to its
+    /// `skip`. The shader's twin: `next_leaf` in `instances.wgsl`.
+    ///
+    /// Inlined always, like [`box_hit_by`]: the CPU reference's callers loop over it
+    /// without a closure, so its traversal compiles into the x86-64-v3 row loop
+    /// (`cpu.rs` `row_tracer`) rather than into a baseline copy.
+    #[inline(always)]
+    pub fn next_leaf(
+        &self,
+        at: &mut usize,
+        origin: Vec3,
+        direction: Vec3,
+        tmax: f32,
+    ) -> Option<u32> {
+        while let Some(n) = self.nodes.get(*at) {
             let min = Vec3::from_array(n.bounds_min);
             let max = Vec3::from_array(n.bounds_max);
             let met = n.item == TLAS_STATIC || box_hit_by(min, max, origin, direction, tmax);
             if met && n.item == TLAS_INNER {
-                i += 1;
+                *at += 1;
                 continue;
             }
-            i = n.skip as usize;
+            *at = n.skip as usize;
             if met {
-                match visit(n.item, tmax) {
-                    Some(t) => tmax = t,
-                    None => return,
-                }
+                return Some(n.item);
             }
         }
+        None
     }
 }
 
@@ -108,6 +132,7 @@ fn build_subtree(boxes: &[(Vec3, Vec3)], items: &mut [u32], nodes: &mut Vec<Tlas
 /// test, Kay and Kajiya 1986; an axis whose product is NaN does not constrain, so the
 /// test errs toward a hit). A box that contains another is met whenever the other is:
 /// each slab's entry can only be earlier and its exit later.
+#[inline(always)]
 pub(crate) fn box_hit_by(min: Vec3, max: Vec3, origin: Vec3, direction: Vec3, tmax: f32) -> bool {
     let inv = direction.recip();
     let t0 = (min - origin) * inv;
