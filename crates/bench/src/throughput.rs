@@ -299,7 +299,6 @@ impl Setup<'_> {
         Ok(())
     }
 
-    /// The dragon in a box of walls lit by one area light.
     /// The lit-kernel breakdowns: the lit box, then the peer scene.
     fn breakdowns(&self, assets: &Path, md: &mut String, box_scene: &Scene) -> Result<()> {
         let lit = self.cfg.settings(BREAKDOWN_SPP);
@@ -316,6 +315,7 @@ impl Setup<'_> {
         peer_breakdown(self.g, assets, self.cfg, md)
     }
 
+    /// The dragon in a box of walls lit by one area light.
     fn box_scene(&self) -> Result<Scene> {
         let (lo, hi) = (DVec3::new(-5.0, 1.05, -5.0), DVec3::new(5.0, 7.0, 10.0));
         let mut tris = self.dragon.clone();
