@@ -471,18 +471,18 @@ fn a_successful_render_prints_no_error_lines() {
 fn bad_mesh_keys_are_located_bad_input() {
     let d = scratch("mesh-keys");
     let keys =
-        "\n[[mesh.keys]]\ntime = 0.0\n\n[[mesh.keys]]\ntime = 0.0\ntranslate = [1.0, 0.0, 0.0]\n";
+        "\n[[mesh.keys]]\ntime = 0.0\n\n[[mesh.keys]]\ntime = -1.0\ntranslate = [1.0, 0.0, 0.0]\n";
     let p = small_scene(&d, keys);
     let text = std::fs::read_to_string(&p).unwrap();
     let lines: Vec<&str> = text.lines().collect();
-    let line = lines.iter().rposition(|l| *l == "time = 0.0").unwrap() + 1;
+    let line = lines.iter().rposition(|l| *l == "time = -1.0").unwrap() + 1;
     let out = d.join("o.png");
     assert_bad_input(
         &run(&["render", s(&p), "-o", s(&out)]),
         &[
             &format!("scene.toml:{line}:8:"),
             "mesh[0].keys[1].time",
-            "strictly increase",
+            "must increase",
         ],
     );
     let p = small_scene(

@@ -21,6 +21,14 @@ pub enum PathError {
         /// Height asked for.
         height: u32,
     },
+    /// An object path that jumps inside the shutter, asked for one table
+    /// ([`crate::scene::CameraDesc::object_table`]; its windows each take one,
+    /// [`crate::scene::CameraDesc::object_tables`]).
+    #[error("the object's path jumps at t = {time} inside the shutter: one table would blend across the jump; take one table a window")]
+    JumpInShutter {
+        /// The first jump time inside the shutter.
+        time: f64,
+    },
     /// A camera table of 0 entries.
     #[error("a camera table needs at least 1 entry")]
     EmptyTable,

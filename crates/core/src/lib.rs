@@ -41,6 +41,7 @@
 
 pub use glam;
 
+pub mod animated;
 pub mod decompose;
 pub mod dual_quat;
 pub mod error;
@@ -57,6 +58,7 @@ pub mod path;
 pub mod pixel_error;
 pub mod rolling;
 pub(crate) mod rotation_stretch;
+pub mod sampled;
 pub mod scene;
 pub mod scheme;
 pub mod slerp;
@@ -73,6 +75,7 @@ pub use lookat::LookAt;
 pub use motion::{Aabb, MotionBounds};
 pub use path::{CameraPath, CameraSample, Key, Pose};
 pub use pixel_error::ErrorBound;
+pub use sampled::TimeSampled;
 pub use scheme::Scheme;
 pub use table::{CameraTable, ErrorBudget, Lookup};
 pub use transform_path::{TransformKey, TransformPath};

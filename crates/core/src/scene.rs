@@ -11,6 +11,7 @@ use crate::error::PathError;
 use crate::film::FilmClock;
 use crate::path::CameraPath;
 use crate::rolling::RollingShutter;
+use crate::sampled::TimeSampled;
 use crate::table::{CameraTable, ErrorBudget, Lookup};
 use crate::transform_path::TransformPath;
 use crate::warp::Shutter;
@@ -97,24 +98,35 @@ impl CameraDesc {
     /// [`PathError::EmptyFrame`] for a zero-sized frame, [`PathError::EmptyTable`] for a
     /// fixed size of 0 entries; the errors of [`CameraTable::auto`].
     pub fn frame_table(&self, width: u32, height: u32) -> Result<FrameTable, PathError> {
-        self.table_policy(&self.path, self.path.is_static(), width, height, || {
-            let budget = ErrorBudget {
-                width,
-                height,
-                max_error_px: self.max_error_px,
-            };
-            let (open, close) = (self.shutter.open, self.shutter.close);
-            let (table, bound) = CameraTable::auto(&self.path, open, close, self.lookup, budget)?;
-            Ok((table, bound.max_error_px))
-        })
+        let shutter = (self.shutter.open, self.shutter.close);
+        self.table_policy(
+            &self.path,
+            shutter,
+            self.path.is_static(),
+            width,
+            height,
+            || {
+                let budget = ErrorBudget {
+                    width,
+                    height,
+                    max_error_px: self.max_error_px,
+                };
+                let (open, close) = (self.shutter.open, self.shutter.close);
+                let (table, bound) =
+                    CameraTable::auto(&self.path, open, close, self.lookup, budget)?;
+                Ok((table, bound.max_error_px))
+            },
+        )
     }
 
     /// The policy that the camera's and every moving mesh's tables share: static over the
     /// shutter → one `nearest` entry with a bound of 0; `exact` → [`FrameTable::Exact`];
     /// `Fixed(n)` → n uniform entries (no bound); `Auto` → `auto()`'s table and bound.
-    pub(crate) fn table_policy(
+    /// `[open, close]` is the span the table covers: the shutter, or one window of it.
+    pub(crate) fn table_policy<P: TimeSampled + ?Sized>(
         &self,
-        path: &CameraPath,
+        path: &P,
+        (open, close): (f64, f64),
         is_static: bool,
         width: u32,
         height: u32,
@@ -123,7 +135,6 @@ impl CameraDesc {
         if width == 0 || height == 0 {
             return Err(PathError::EmptyFrame { width, height });
         }
-        let (open, close) = (self.shutter.open, self.shutter.close);
         if is_static {
             return Ok(FrameTable::Table {
                 table: CameraTable::uniform(path, open, close, 1),

@@ -1,108 +1,121 @@
-//! Animation samplers → each animated node's translation, rotation and scale tracks
+//! Animation samplers → each animated node's translation, rotation and scale channels
 //! (glTF 2.0 §3.11), and the object paths they become.
 //!
-//! ## What is exact
-//! A `LINEAR` sampler lerps translation and scale and slerps rotation between its keys
-//! (glTF 2.0 §3.11, Appendix C), taking the shorter arc between neighbouring keys (an
-//! exporter normalises every key to w ≥ 0, so neighbours can sit on opposite
-//! hemispheres: q₁ is negated when q₀·q₁ < 0, [`crate::slerp::slerp`]). A lerp or a
-//! slerp restricted to a sub-interval is the same curve, so a node whose tracks are all
-//! `LINEAR` moves exactly as Shutter's `trs-slerp` scheme through the union of its
-//! tracks' key times (each key matrix T(t)·R(t)·S(t), whose polar decomposition is
-//! T, R, diag(S) for positive scales). A static parent that is a similarity
-//! (rotation, uniform scale, translation) keeps this exact: P·T·R·S has translation
-//! P(T) (affine in T), rotation R_P·R (slerp is invariant under a fixed left rotation)
-//! and stretch c·S. So such a node becomes a [`TransformPath`] of scheme `trs-slerp`
-//! whose key matrices are P·T(tₖ)·R(tₖ)·S(tₖ), and its object table and proved motion
-//! bounds are the ones of every `trs-slerp` path.
+//! ## The samplers
+//! `STEP` holds each key's value until the next key, `LINEAR` lerps translation and
+//! scale and slerps rotation between its keys on the shorter arc (an exporter normalises
+//! every key to w ≥ 0, so neighbours can sit on opposite hemispheres: q₁ is negated when
+//! q₀·q₁ < 0, [`crate::slerp::slerp`]), `CUBICSPLINE` is the Hermite curve through each
+//! key's in-tangent, value and out-tangent (Appendix C; rotation per component, then
+//! normalised): [`crate::animated::Channel`].
 //!
-//! ## What is refused (for now)
-//! `STEP` and `CUBICSPLINE` samplers, an animated node under an animated ancestor, and an
-//! animated node under a parent that is not a similarity: the existing `TransformPath`
-//! cannot represent these exactly, and a sampled approximation would have no proved
-//! bound. They are refused with an error naming the sampler or node; the gap is stated
-//! in the README.
+//! ## The paths
+//! A node's world transform is the product root → node of each level's local matrix at
+//! t ([`crate::animated::AnimatedTransform`]), exact at every t. It becomes a
+//! [`TransformPath`] through [`TransformPath::from_chain`]: cut at the times where a
+//! `STEP` value changes (jumps of the path), each piece with its `STEP` channels frozen.
+//! A piece whose only moving level is the node itself, `LINEAR`, under a parent that is
+//! a similarity (rotation, uniform scale, translation) is keyed as Shutter's `trs-slerp`
+//! scheme through the union of its tracks' key times: a lerp or a slerp restricted to a
+//! sub-interval is the same curve, each key matrix T(t)·R(t)·S(t) has the polar
+//! decomposition T, R, diag(S) for positive scales, and P·T·R·S has translation P(T)
+//! (affine in T), rotation R_P·R (slerp is invariant under a fixed left rotation) and
+//! stretch c·S. Every other piece (`CUBICSPLINE`, an animated ancestor, a parent that
+//! scales unevenly or shears) is the chain itself, which the tables sample exactly.
+//!
+//! ## The camera
+//! A camera path is keyed ([`crate::CameraPath`]): a camera node is read when it is
+//! `LINEAR` (or static) under a static similarity parent, the `trs-slerp` keys above;
+//! `STEP` and `CUBICSPLINE` camera channels and a camera under an animated ancestor are
+//! refused, naming the sampler or the node ([`camera_keys`]).
 
 use glam::{DMat4, DQuat, DVec3};
 
 use super::accessor::read_vectors;
 use super::document::Document;
 use super::error::GltfError;
-use super::nodes::{trs_matrix, unit_quat, Hierarchy, Local};
-use crate::slerp::slerp;
+use super::nodes::{unit_quat, Hierarchy, Local};
+use crate::animated::{AnimatedTransform, Channel, Level, Track, TrsChannels};
+use crate::scheme::cubic::{HermiteKey, HermiteTrack};
+use crate::transform_path::TransformPath;
 
-/// One track: key times (strictly increasing, finite) and a value per key.
+/// One animated property: its channel and the sampler it came from
+/// (`animations[a].samplers[s]`, for messages).
 #[derive(Clone, Debug, PartialEq)]
-pub(super) struct Track<V> {
-    pub(super) times: Vec<f64>,
-    pub(super) values: Vec<V>,
-}
-
-impl<V: Copy> Track<V> {
-    /// The value at `t`: the first key's before it, the last key's after it, else
-    /// `mix(a, b, s)` on the segment around `t` with s its local parameter (exact at the
-    /// keys).
-    pub(super) fn sample(&self, t: f64, mix: impl Fn(V, V, f64) -> V) -> V {
-        let n = self.times.len();
-        if t <= self.times[0] {
-            return self.values[0];
-        }
-        if t >= self.times[n - 1] {
-            return self.values[n - 1];
-        }
-        let i = self.times.partition_point(|&k| k <= t) - 1;
-        if self.times[i] == t {
-            return self.values[i];
-        }
-        let s = (t - self.times[i]) / (self.times[i + 1] - self.times[i]);
-        mix(self.values[i], self.values[i + 1], s)
-    }
-}
-
-/// lerp a·(1 − s) + b·s.
-pub(super) fn lerp(a: DVec3, b: DVec3, s: f64) -> DVec3 {
-    a * (1.0 - s) + b * s
+pub(super) struct Animated<V> {
+    pub(super) channel: Channel<V>,
+    pub(super) sampler: String,
 }
 
 /// The animated channels of one node.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub(super) struct NodeTracks {
-    pub(super) translation: Option<Track<DVec3>>,
-    pub(super) rotation: Option<Track<DQuat>>,
-    pub(super) scale: Option<Track<DVec3>>,
+    pub(super) translation: Option<Animated<DVec3>>,
+    pub(super) rotation: Option<Animated<DQuat>>,
+    pub(super) scale: Option<Animated<DVec3>>,
 }
 
 impl NodeTracks {
     /// Every key time of the node's tracks, sorted, each once.
     pub(super) fn key_times(&self) -> Vec<f64> {
         let mut t: Vec<f64> = [
-            self.translation.as_ref().map(|x| &x.times),
-            self.rotation.as_ref().map(|x| &x.times),
-            self.scale.as_ref().map(|x| &x.times),
+            self.translation.as_ref().map(|x| x.channel.key_times()),
+            self.rotation.as_ref().map(|x| x.channel.key_times()),
+            self.scale.as_ref().map(|x| x.channel.key_times()),
         ]
         .into_iter()
         .flatten()
         .flatten()
-        .copied()
         .collect();
         t.sort_by(f64::total_cmp);
         t.dedup();
         t
     }
 
-    /// The local matrix at `t`: each animated channel from its track, the others from
-    /// the node's own TRS (`base`).
-    pub(super) fn local_at(&self, base: (DVec3, DQuat, DVec3), t: f64) -> DMat4 {
-        let translation = self
+    /// The first sampler of the node that is not `LINEAR`, if any.
+    fn not_linear(&self) -> Option<(&str, &'static str)> {
+        fn kind<V>(c: &Channel<V>) -> Option<&'static str> {
+            match c {
+                Channel::Step(_) => Some("STEP"),
+                Channel::Cubic(_) => Some("CUBICSPLINE"),
+                _ => None,
+            }
+        }
+        let t = self
             .translation
             .as_ref()
-            .map_or(base.0, |x| x.sample(t, lerp));
-        let rotation = self
+            .map(|a| (a.sampler.as_str(), kind(&a.channel)));
+        let r = self
             .rotation
             .as_ref()
-            .map_or(base.1, |x| x.sample(t, slerp));
-        let scale = self.scale.as_ref().map_or(base.2, |x| x.sample(t, lerp));
-        trs_matrix(translation, rotation, scale)
+            .map(|a| (a.sampler.as_str(), kind(&a.channel)));
+        let s = self
+            .scale
+            .as_ref()
+            .map(|a| (a.sampler.as_str(), kind(&a.channel)));
+        [t, r, s]
+            .into_iter()
+            .flatten()
+            .find_map(|(name, k)| k.map(|k| (name, k)))
+    }
+
+    /// The node's channels: each animated one from its sampler, the others constant at
+    /// the node's own TRS (`base`).
+    fn channels(&self, base: (DVec3, DQuat, DVec3)) -> TrsChannels {
+        TrsChannels {
+            translation: self
+                .translation
+                .as_ref()
+                .map_or(Channel::Constant(base.0), |a| a.channel.clone()),
+            rotation: self
+                .rotation
+                .as_ref()
+                .map_or(Channel::Constant(base.1), |a| a.channel.clone()),
+            scale: self
+                .scale
+                .as_ref()
+                .map_or(Channel::Constant(base.2), |a| a.channel.clone()),
+        }
     }
 }
 
@@ -131,85 +144,132 @@ fn times(
     Ok(t)
 }
 
+/// How a sampler's output is laid out: one value a key, or (`CUBICSPLINE`) in-tangent,
+/// value and out-tangent a key.
+#[derive(Clone, Copy, PartialEq)]
+enum Sampler {
+    Step,
+    Linear,
+    Cubic,
+}
+
+/// The channel of a sampler with key times `t` and output values `v` (three a key for
+/// `CUBICSPLINE`), each value through `value` (a rotation key normalised; tangents as
+/// given).
+fn channel<V: crate::animated::ChannelValue>(
+    doc: &Document,
+    object: &str,
+    kind: Sampler,
+    t: Vec<f64>,
+    v: Vec<V>,
+    value: impl Fn(usize, V) -> Result<V, GltfError>,
+) -> Result<Channel<V>, GltfError> {
+    let per_key = if kind == Sampler::Cubic { 3 } else { 1 };
+    if v.len() != per_key * t.len() {
+        let what = if kind == Sampler::Cubic {
+            format!(
+                "CUBICSPLINE output has {} values but needs 3 × {} (in-tangent, value, out-tangent a key)",
+                v.len(),
+                t.len()
+            )
+        } else {
+            format!("output has {} keys but input has {}", v.len(), t.len())
+        };
+        return Err(doc.error(object, what));
+    }
+    let bad = |e: crate::PathError| doc.error(object, e.to_string());
+    Ok(match kind {
+        Sampler::Step | Sampler::Linear => {
+            let v = v
+                .into_iter()
+                .enumerate()
+                .map(|(i, x)| value(i, x))
+                .collect::<Result<Vec<V>, _>>()?;
+            let track = Track::new(t, v).map_err(bad)?;
+            if kind == Sampler::Step {
+                Channel::Step(track)
+            } else {
+                Channel::Linear(track)
+            }
+        }
+        Sampler::Cubic => {
+            let mut keys = Vec::with_capacity(t.len());
+            for (i, &time) in t.iter().enumerate() {
+                keys.push(HermiteKey {
+                    time,
+                    in_tangent: v[3 * i],
+                    value: value(i, v[3 * i + 1])?,
+                    out_tangent: v[3 * i + 2],
+                });
+            }
+            Channel::Cubic(HermiteTrack::new(keys).map_err(bad)?)
+        }
+    })
+}
+
 /// The tracks of every animated node (by node index), from every animation's channels.
 ///
 /// # Errors
-/// A [`GltfError`] naming `animations[a].samplers[s]` for a sampler that is not
-/// `LINEAR`, has non-finite or unordered key times, non-finite values, or a key count
-/// that is not its input's; `animations[a].channels[c]` for a node channel animated
-/// twice or a morph-target (`weights`) channel.
+/// A [`GltfError`] naming `animations[a].samplers[s]` for a sampler with non-finite or
+/// unordered key times, non-finite values, a zero rotation key, or a value count that is
+/// not its input's (3× for `CUBICSPLINE`); `animations[a].channels[c]` for a node
+/// channel animated twice or a morph-target (`weights`) channel.
 pub(super) fn tracks(doc: &Document) -> Result<Vec<NodeTracks>, GltfError> {
+    use gltf::animation::{Interpolation, Property};
     let mut out = vec![NodeTracks::default(); doc.doc.nodes().len()];
     for anim in doc.doc.animations() {
-        for channel in anim.channels() {
-            let sampler = channel.sampler();
+        for ch in anim.channels() {
+            let sampler = ch.sampler();
             let object = format!("animations[{}].samplers[{}]", anim.index(), sampler.index());
-            let chan = format!("animations[{}].channels[{}]", anim.index(), channel.index());
-            let interp = sampler.interpolation();
-            if interp != gltf::animation::Interpolation::Linear {
-                return Err(doc.error(
-                    object,
-                    format!("interpolation {interp:?} is not read yet: only LINEAR samplers become exact Shutter paths (see the README)"),
-                ));
-            }
+            let chan = format!("animations[{}].channels[{}]", anim.index(), ch.index());
+            let kind = match sampler.interpolation() {
+                Interpolation::Step => Sampler::Step,
+                Interpolation::Linear => Sampler::Linear,
+                Interpolation::CubicSpline => Sampler::Cubic,
+            };
             let t = times(doc, &object, &sampler.input())?;
             let output = sampler.output();
-            let bad_count = |n: usize| {
-                doc.error(
-                    &object,
-                    format!("output has {n} keys but input has {}", t.len()),
-                )
-            };
             let wrap =
                 |e: GltfError| doc.error(&object, format!("output: {}: {}", e.object, e.message));
-            let node = channel.target().node().index();
+            let node = ch.target().node().index();
             let tracks = &mut out[node];
-            use gltf::animation::Property;
-            let taken = match channel.target().property() {
+            let property = ch.target().property();
+            let taken = match property {
                 Property::Translation | Property::Scale => {
                     let v: Vec<DVec3> = read_vectors::<3>(doc, &output, false)
                         .map_err(wrap)?
                         .into_iter()
                         .map(|x| DVec3::from_array(x.map(f64::from)))
                         .collect();
-                    if v.len() != t.len() {
-                        return Err(bad_count(v.len()));
-                    }
-                    let track = Track {
-                        times: t,
-                        values: v,
-                    };
-                    let slot = if channel.target().property() == Property::Translation {
+                    let c = channel(doc, &object, kind, t, v, |_, x| Ok(x))?;
+                    let slot = if property == Property::Translation {
                         &mut tracks.translation
                     } else {
                         &mut tracks.scale
                     };
-                    slot.replace(track).is_some()
+                    slot.replace(Animated {
+                        channel: c,
+                        sampler: object.clone(),
+                    })
+                    .is_some()
                 }
                 Property::Rotation => {
-                    let mut v = Vec::with_capacity(t.len());
-                    for (i, x) in read_vectors::<4>(doc, &output, true)
+                    let v: Vec<DQuat> = read_vectors::<4>(doc, &output, true)
                         .map_err(wrap)?
                         .into_iter()
-                        .enumerate()
-                    {
-                        let q =
-                            unit_quat(DQuat::from_array(x.map(f64::from))).ok_or_else(|| {
-                                doc.error(
-                                    &object,
-                                    format!("rotation key {i} is the zero quaternion"),
-                                )
-                            })?;
-                        v.push(q);
-                    }
-                    if v.len() != t.len() {
-                        return Err(bad_count(v.len()));
-                    }
+                        .map(|x| DQuat::from_array(x.map(f64::from)))
+                        .collect();
+                    let unit = |i: usize, q: DQuat| {
+                        unit_quat(q).ok_or_else(|| {
+                            doc.error(&object, format!("rotation key {i} is the zero quaternion"))
+                        })
+                    };
+                    let c = channel(doc, &object, kind, t, v, unit)?;
                     tracks
                         .rotation
-                        .replace(Track {
-                            times: t,
-                            values: v,
+                        .replace(Animated {
+                            channel: c,
+                            sampler: object.clone(),
                         })
                         .is_some()
                 }
@@ -231,75 +291,110 @@ pub(super) fn tracks(doc: &Document) -> Result<Vec<NodeTracks>, GltfError> {
     Ok(out)
 }
 
-/// Whether the 3×3 part of `m` is a similarity: orthogonal columns of one length, within
-/// a relative 1e-6 (f32 data rounded to f64).
-fn is_similarity(m: &DMat4) -> bool {
-    let c = [
-        m.x_axis.truncate(),
-        m.y_axis.truncate(),
-        m.z_axis.truncate(),
-    ];
-    let l = c.map(|v| v.length());
-    let tol = 1e-6 * l[0];
-    (l[1] - l[0]).abs() <= tol
-        && (l[2] - l[0]).abs() <= tol
-        && c[0].dot(c[1]).abs() <= tol * l[0]
-        && c[1].dot(c[2]).abs() <= tol * l[0]
-        && c[0].dot(c[2]).abs() <= tol * l[0]
-}
-
-/// The world key matrices of animated node `node` at its tracks' key times, or `None`
-/// for a node without tracks.
+/// The chain root → `node` of the node's levels (each static node its local matrix,
+/// each animated node its channels), or `None` when neither the node nor an ancestor is
+/// animated.
 ///
 /// # Errors
-/// A [`GltfError`] naming the node when an ancestor is animated, its parent's world
-/// transform is not a similarity, or its own transform is a matrix (glTF forbids
+/// A [`GltfError`] naming an animated node whose transform is a matrix (glTF forbids
 /// animating a node with a matrix).
-pub(super) fn world_keys(
+fn chain(
     doc: &Document,
     hierarchy: &Hierarchy,
     tracks: &[NodeTracks],
-    world: &[DMat4],
+    node: usize,
+) -> Result<Option<AnimatedTransform>, GltfError> {
+    let mut path: Vec<usize> = hierarchy.ancestors(node).collect();
+    path.reverse();
+    path.push(node);
+    if path.iter().all(|&j| tracks[j].key_times().is_empty()) {
+        return Ok(None);
+    }
+    let mut levels = Vec::with_capacity(path.len());
+    for j in path {
+        let level = match (hierarchy.local[j], tracks[j].key_times().is_empty()) {
+            (local, true) => Level::Static(local.matrix()),
+            (
+                Local::Trs {
+                    translation,
+                    rotation,
+                    scale,
+                },
+                false,
+            ) => Level::Animated(tracks[j].channels((translation, rotation, scale))),
+            (Local::Matrix(_), false) => {
+                return Err(doc.error(
+                    format!("nodes[{j}]"),
+                    "is animated but has a `matrix`: glTF animates only TRS nodes",
+                ));
+            }
+        };
+        levels.push(level);
+    }
+    Ok(Some(AnimatedTransform::new(levels)))
+}
+
+/// The motion of node `node`: `None` when neither it nor an ancestor is animated, else
+/// its exact path ([`TransformPath::from_chain`]; module docs).
+///
+/// # Errors
+/// A [`GltfError`] naming an animated node with a `matrix`, or the node when a keyed
+/// piece is refused by `trs-slerp` (e.g. a key with a negative scale).
+pub(super) fn world_motion(
+    doc: &Document,
+    hierarchy: &Hierarchy,
+    tracks: &[NodeTracks],
+    node: usize,
+) -> Result<Option<TransformPath>, GltfError> {
+    let Some(chain) = chain(doc, hierarchy, tracks, node)? else {
+        return Ok(None);
+    };
+    TransformPath::from_chain(&chain).map(Some).map_err(|e| {
+        doc.error(
+            format!("nodes[{node}]"),
+            format!("its motion is no trs-slerp path: {e}"),
+        )
+    })
+}
+
+/// The world key matrices of camera node `node` at its tracks' key times (`trs-slerp`
+/// keys, module docs), or `None` for a node without tracks.
+///
+/// # Errors
+/// A [`GltfError`] naming the sampler of a `STEP` or `CUBICSPLINE` camera channel, the
+/// node when an ancestor is animated, its parent's world transform is not a similarity,
+/// or its own transform is a matrix.
+pub(super) fn camera_keys(
+    doc: &Document,
+    hierarchy: &Hierarchy,
+    tracks: &[NodeTracks],
     node: usize,
 ) -> Result<Option<Vec<(f64, DMat4)>>, GltfError> {
-    let mine = &tracks[node];
-    let times = mine.key_times();
     if let Some(a) = hierarchy
         .ancestors(node)
         .find(|&a| !tracks[a].key_times().is_empty())
     {
         return Err(doc.error(
             format!("nodes[{node}]"),
-            format!("has an animated ancestor, nodes[{a}]: composed hierarchies are not read yet; animate the node itself (e.g. Blender's export with `Always Sample Animations` and no parented animation)"),
+            format!("is a camera under an animated ancestor, nodes[{a}]: a camera path is keyed, and a composed hierarchy is no keyed path; animate the camera node itself (e.g. Blender's export with `Always Sample Animations`)"),
         ));
     }
-    if times.is_empty() {
-        return Ok(None);
-    }
-    let base = match hierarchy.local[node] {
-        Local::Trs {
-            translation,
-            rotation,
-            scale,
-        } => (translation, rotation, scale),
-        Local::Matrix(_) => {
-            return Err(doc.error(
-                format!("nodes[{node}]"),
-                "is animated but has a `matrix`: glTF animates only TRS nodes",
-            ));
-        }
-    };
-    let parent = hierarchy.parent[node].map_or(DMat4::IDENTITY, |p| world[p]);
-    if !is_similarity(&parent) {
+    if let Some((sampler, kind)) = tracks[node].not_linear() {
         return Err(doc.error(
-            format!("nodes[{node}]"),
-            "is animated under a parent whose world transform scales unevenly or shears: not read yet (the product is no trs-slerp path)",
+            sampler,
+            format!("animates camera nodes[{node}] by {kind}: a camera path is keyed through LINEAR keys (trs-slerp); STEP and CUBICSPLINE cameras are not read (bake the camera to LINEAR keys)"),
         ));
     }
-    Ok(Some(
-        times
-            .iter()
-            .map(|&t| (t, parent * mine.local_at(base, t)))
-            .collect(),
-    ))
+    let Some(chain) = chain(doc, hierarchy, tracks, node)? else {
+        return Ok(None);
+    };
+    let keys = chain
+        .trs_slerp_keys(f64::NEG_INFINITY, f64::INFINITY)
+        .ok_or_else(|| {
+            doc.error(
+                format!("nodes[{node}]"),
+                "is animated under a parent whose world transform scales unevenly or shears: not read (the product is no trs-slerp path)",
+            )
+        })?;
+    Ok(Some(keys))
 }

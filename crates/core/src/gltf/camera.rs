@@ -4,7 +4,7 @@
 
 use glam::{DMat4, DVec3};
 
-use super::animation::{world_keys, NodeTracks};
+use super::animation::{camera_keys, NodeTracks};
 use super::document::Document;
 use super::error::GltfError;
 use super::nodes::Hierarchy;
@@ -65,7 +65,7 @@ fn camera_of(
     if aspect_ratio.is_some_and(|a| !(a.is_finite() && a > 0.0)) {
         return Err(doc.error(object, "aspectRatio must be positive"));
     }
-    let poses = world_keys(doc, hierarchy, tracks, world, node.index())?
+    let poses = camera_keys(doc, hierarchy, tracks, node.index())?
         .unwrap_or_else(|| vec![(start, world[node.index()])]);
     let keys = poses
         .into_iter()
@@ -89,7 +89,7 @@ fn camera_of(
 /// # Errors
 /// A [`GltfError`] naming `nodes` when the named node is absent or has no camera, the
 /// camera when it is orthographic or its `yfov`/`aspectRatio` is out of range, and the
-/// node when its motion cannot be read ([`world_keys`]).
+/// node when its motion cannot be read ([`camera_keys`]).
 pub(super) fn camera(
     doc: &Document,
     hierarchy: &Hierarchy,

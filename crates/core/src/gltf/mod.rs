@@ -14,8 +14,6 @@ use std::path::Path;
 use std::sync::Arc;
 
 use crate::scene::{MeshDesc, MeshSource, Sun};
-use crate::scheme::Scheme;
-use crate::transform_path::{TransformKey, TransformPath};
 
 mod accessor;
 mod animation;
@@ -98,25 +96,16 @@ pub fn read_gltf(file: &Path, camera_node: Option<&str>) -> Result<GltfShot, Glt
         let Some(mesh) = nodes[i].mesh() else {
             continue;
         };
-        let keys = animation::world_keys(&doc, &hierarchy, &tracks, &world, i)?;
-        let (world_from_object, motion) = match keys {
-            Some(k) if k.len() >= 2 => {
-                let keys: Vec<TransformKey> = k
-                    .iter()
-                    .map(|&(time, world_from_object)| TransformKey {
-                        time,
-                        world_from_object,
-                    })
-                    .collect();
-                let path = TransformPath::new(Scheme::TrsSlerp, &keys).map_err(|e| {
-                    doc.error(
-                        format!("nodes[{i}]"),
-                        format!("its motion is no trs-slerp path: {e}"),
-                    )
-                })?;
-                (k[0].1, Some(path))
-            }
-            Some(k) => (k[0].1, None),
+        let motion = animation::world_motion(&doc, &hierarchy, &tracks, i)?;
+        let (world_from_object, motion) = match motion {
+            Some(path) => match path.try_as_camera_path() {
+                Some(p) if p.keys().len() < 2 => (p.key_matrices()[0], None),
+                Some(p) => (p.key_matrices()[0], Some(path)),
+                None => {
+                    let t0 = path.key_times().next().unwrap_or(start_time);
+                    (path.world_from_object(t0), Some(path))
+                }
+            },
             None => (world[i], None),
         };
         for p in &primitives[mesh.index()] {
@@ -147,3 +136,5 @@ pub fn read_gltf(file: &Path, camera_node: Option<&str>) -> Result<GltfShot, Glt
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_anim;

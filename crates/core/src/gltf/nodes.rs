@@ -26,10 +26,7 @@ pub(super) fn unit_quat(q: DQuat) -> Option<DQuat> {
     (l.is_finite() && l > 0.0).then(|| q / l)
 }
 
-/// T·R·S as one matrix: [R(q)·diag(s), t; 0 1].
-pub(super) fn trs_matrix(translation: DVec3, rotation: DQuat, scale: DVec3) -> DMat4 {
-    DMat4::from_scale_rotation_translation(scale, rotation, translation)
-}
+pub(super) use crate::animated::trs_matrix;
 
 impl Local {
     /// The matrix.

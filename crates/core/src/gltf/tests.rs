@@ -10,29 +10,29 @@ use super::{read_gltf, GltfError};
 use crate::path::Pose;
 
 /// A fresh folder for one test's files.
-fn dir(name: &str) -> PathBuf {
+pub(super) fn dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("shutter-gltf-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
     d
 }
 
 /// Write `bytes` to `name` in the test's folder.
-fn write(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
+pub(super) fn write(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
     let p = dir.join(name);
     std::fs::write(&p, bytes).unwrap();
     p
 }
 
 /// One triangle (0,0,0), (1,0,0), (0,1,0): positions and indices.
-fn triangle(w: &mut GltfWriter) -> (usize, usize) {
+pub(super) fn triangle(w: &mut GltfWriter) -> (usize, usize) {
     let pos = w.floats(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0], "VEC3", 3);
     let idx = w.indices(&[0, 1, 2]);
     (pos, idx)
 }
 
-const CAMERA: &str = "\"cameras\": [{\"type\": \"perspective\", \"perspective\": {\"yfov\": 0.5, \"aspectRatio\": 1.5, \"znear\": 0.1}}]";
+pub(super) const CAMERA: &str = "\"cameras\": [{\"type\": \"perspective\", \"perspective\": {\"yfov\": 0.5, \"aspectRatio\": 1.5, \"znear\": 0.1}}]";
 
-fn err(file: &Path, camera: Option<&str>) -> GltfError {
+pub(super) fn err(file: &Path, camera: Option<&str>) -> GltfError {
     match read_gltf(file, camera) {
         Err(e) => e,
         Ok(_) => panic!("{} accepted", file.display()),
@@ -73,7 +73,7 @@ fn three_level_hierarchy_is_the_product() {
 
 /// A scene of one mesh node (`mesh_node`, JSON members of node 0 besides `mesh`), a
 /// camera node named "Cam" and `extra` top-level members.
-fn simple(w: &mut GltfWriter, mesh_node: &str, prim_extra: &str, extra: &str) -> String {
+pub(super) fn simple(w: &mut GltfWriter, mesh_node: &str, prim_extra: &str, extra: &str) -> String {
     let (pos, idx) = triangle(w);
     format!(
         "\"scenes\": [{{\"nodes\": [0, 1]}}], \"nodes\": [{{\"mesh\": 0{mesh_node}}}, \
@@ -214,7 +214,7 @@ fn linear_tracks_lerp_and_slerp_the_shorter_arc() {
 
 /// A file with one animation of node 0's translation over `times` with `values`
 /// (sampler `interp`); returns the `.glb` bytes.
-fn animated(times: &[f32], values: &[f32], interp: &str) -> Vec<u8> {
+pub(super) fn animated(times: &[f32], values: &[f32], interp: &str) -> Vec<u8> {
     let mut w = GltfWriter::new();
     let t = w.floats(times, "SCALAR", 1);
     let v = w.floats(values, "VEC3", 3);
@@ -324,18 +324,12 @@ fn bad_inputs_name_the_file_and_the_object() {
         "animations[0].samplers[0]",
         "strictly increase",
     );
-    // Samplers that are not LINEAR yet.
-    check(
-        "step.glb",
-        &animated(&[0.0, 1.0], &[0.0; 6], "STEP"),
-        "animations[0].samplers[0]",
-        "Step",
-    );
+    // A CUBICSPLINE output of one value a key instead of three.
     check(
         "cubic.glb",
-        &animated(&[0.0, 1.0], &[0.0; 18], "CUBICSPLINE"),
+        &animated(&[0.0, 1.0], &[0.0; 6], "CUBICSPLINE"),
         "animations[0].samplers[0]",
-        "CubicSpline",
+        "needs 3 × 2",
     );
     // An extension required but not read.
     let mut w = GltfWriter::new();
@@ -354,8 +348,8 @@ fn bad_inputs_name_the_file_and_the_object() {
     assert!(e.message.contains("cannot read"), "{e}");
 }
 
-/// A child of an animated node is refused naming both (composed motion is not read
-/// yet), and so is a camera node named but without a camera.
+/// A camera named but without a camera is refused naming the node; a moving mesh
+/// under an animated node now moves with it (tests_anim.rs checks how).
 #[test]
 fn composed_motion_and_a_cameraless_node_are_refused() {
     let d = dir("composed");
@@ -367,19 +361,6 @@ fn composed_motion_and_a_cameraless_node_are_refused() {
     assert!(read_gltf(&f, None).unwrap().meshes[0].motion.is_some());
     let e = err(&f, Some("Nothing"));
     assert_eq!(e.object, "nodes");
-    let mut w = GltfWriter::new();
-    let (pos, idx) = triangle(&mut w);
-    let t = w.floats(&[0.0, 1.0], "SCALAR", 1);
-    let v = w.floats(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0], "VEC3", 3);
-    let members = format!(
-        "\"scenes\": [{{\"nodes\": [0, 2]}}], \"nodes\": [{{\"children\": [1]}}, {{\"mesh\": 0}}, {{\"name\": \"Empty\"}}], \
-         \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}, \"indices\": {idx}}}]}}], \
-         \"animations\": [{{\"samplers\": [{{\"input\": {t}, \"output\": {v}}}], \"channels\": [{{\"sampler\": 0, \"target\": {{\"node\": 0, \"path\": \"translation\"}}}}]}}]"
-    );
-    let f = write(&d, "child.glb", &w.glb(&members));
-    let e = err(&f, None);
-    assert_eq!(e.object, "nodes[1]", "{e}");
-    assert!(e.message.contains("nodes[0]"), "{e}");
     let mut w = GltfWriter::new();
     let members = simple(&mut w, ", \"name\": \"Box\"", "", "");
     let f = write(&d, "box.glb", &w.glb(&members));

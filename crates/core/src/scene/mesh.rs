@@ -115,7 +115,8 @@ fn mesh_key(index: usize, k: usize, raw: &Spanned<RawMeshKey>) -> Result<Transfo
 }
 
 /// `mesh[index].keys` with `mesh[index].scheme` (`trs-slerp` when absent): the keys in
-/// strictly increasing time, and the path when there are two or more.
+/// non-decreasing time (two at one time are a jump, [`TransformPath::new`]), and the
+/// path when there are two or more.
 fn mesh_path(
     index: usize,
     m: &RawMesh,
@@ -133,11 +134,11 @@ fn mesh_path(
     for (k, rk) in raw_keys.iter().enumerate() {
         let key = mesh_key(index, k, rk)?;
         if let Some(prev) = out.last().map(|p| p.time) {
-            if key.time <= prev {
+            if key.time < prev {
                 return Err(Located::new(
                     rk.get_ref().time.span(),
                     format!(
-                        "`mesh[{index}].keys[{k}].time` = {} is not after the previous key's time {prev}: key times must strictly increase",
+                        "`mesh[{index}].keys[{k}].time` = {} is before the previous key's time {prev}: key times must increase (two keys at one time make a jump)",
                         key.time
                     ),
                 ));
@@ -246,6 +247,33 @@ mod tests {
 
     const KEY0: &str = "[[mesh.keys]]\ntime = 0.0\ntranslate = [0.0, 0.0, 0.0]\n";
 
+    /// Two consecutive keys at one time are a jump: x = 2t up to 0.5 (its left limit 1
+    /// at the jump), then 4 + 2(t − 0.5) from the second key at 0.5; a key refused after the
+    /// jump is located at its own key in the file (index into all the keys).
+    #[test]
+    fn two_keys_at_one_time_are_a_jump() {
+        let keys = |second: &str| {
+            format!("{KEY0}[[mesh.keys]]\ntime = 0.5\ntranslate = [1.0, 0.0, 0.0]\n[[mesh.keys]]\ntime = 0.5\ntranslate = [4.0, 0.0, 0.0]\n[[mesh.keys]]\ntime = 1.0\n{second}\n")
+        };
+        let p = parse(&keys("translate = [6.0, 0.0, 0.0]"))
+            .unwrap()
+            .motion
+            .unwrap();
+        assert_eq!(p.jump_times().collect::<Vec<_>>(), vec![0.5]);
+        for (t, x) in [(0.25, 0.5), (0.5, 4.0), (0.75, 5.0), (1.0, 6.0)] {
+            assert_eq!(p.world_from_object(t).w_axis.x, x, "t = {t}");
+        }
+        let left = crate::TimeSampled::sample(p.piece_at(0.25), 0.5);
+        assert_eq!(left.world_from_camera.w_axis.x, 1.0);
+        let (line, msg) = parse(&format!(
+            "scheme = \"alexa\"\n{}",
+            keys("rotate = { axis = [0.0, 1.0, 0.0], degrees = 180.0 }")
+        ))
+        .unwrap_err();
+        assert_eq!(line, 20, "{msg}");
+        assert!(msg.contains("key 3:"), "{msg}");
+    }
+
     #[test]
     fn keys_build_a_path_and_one_key_is_static() {
         let m = parse(&format!("scheme = \"matrix-lerp\"\n{KEY0}[[mesh.keys]]\ntime = 1.0\ntranslate = [2.0, 0.0, 0.0]\nrotate = {{ axis = [0.0, 1.0, 0.0], degrees = 0.0 }}\n")).unwrap();
@@ -267,7 +295,7 @@ mod tests {
     fn bad_keys_are_located() {
         let head_lines = HEAD.lines().count();
         let cases = [
-            (format!("{KEY0}[[mesh.keys]]\ntime = 0.0\nscale = 2.0\n"), 5, "strictly increase"),
+            (format!("{KEY0}[[mesh.keys]]\ntime = -1.0\nscale = 2.0\n"), 5, "must increase"),
             (format!("{KEY0}[[mesh.keys]]\ntime = nan\n"), 5, "must be finite"),
             (format!("{KEY0}[[mesh.keys]]\ntime = 1.0\nscale = [1.0, 0.0, 1.0]\n"), 6, "positive"),
             (format!("{KEY0}[[mesh.keys]]\ntime = 1.0\nscale = 2.0\nobject_to_world = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]\n"), 4, "both"),

@@ -278,7 +278,7 @@ fn key_range(path: &CameraPath, open: f64, close: f64) -> (usize, usize) {
 }
 
 /// True when the path is constant over [open, close].
-pub(super) fn static_within(path: &CameraPath, open: f64, close: f64) -> bool {
+pub(crate) fn static_within(path: &CameraPath, open: f64, close: f64) -> bool {
     if path.is_static() {
         return true;
     }

@@ -17,7 +17,8 @@ mod test_support;
 
 pub use lookup::{Lookup, UnknownLookup};
 
-use crate::path::{CameraPath, CameraSample};
+use crate::path::CameraSample;
+use crate::sampled::TimeSampled;
 
 /// Largest table [`CameraTable::auto`] picks: 65536 entries of 4×4 f32 is 4 MiB, the
 /// most a camera table should cost on the GPU when the size is chosen for the user.
@@ -63,8 +64,9 @@ fn lerp_sample(a: &CameraSample, b: &CameraSample, w: f64) -> CameraSample {
 impl CameraTable {
     /// Sample `n` entries uniformly: entry i at x_i = i/(N−1), key time
     /// open·(1−x) + close·x (exactly open and close at the ends); N = 1 (or 0) gives the
-    /// single entry at `open`.
-    pub fn uniform(path: &CameraPath, open: f64, close: f64, n: usize) -> Self {
+    /// single entry at `open`. `path` is any [`TimeSampled`] motion (a [`crate::CameraPath`]
+    /// or one piece of an object's path).
+    pub fn uniform<P: TimeSampled + ?Sized>(path: &P, open: f64, close: f64, n: usize) -> Self {
         let n = n.max(1);
         let entries = (0..n)
             .map(|i| {
@@ -137,7 +139,12 @@ impl CameraTable {
     }
 
     /// The camera at `t` by `lookup` (`Exact` evaluates `path`).
-    pub fn lookup(&self, path: &CameraPath, lookup: Lookup, t: f64) -> CameraSample {
+    pub fn lookup<P: TimeSampled + ?Sized>(
+        &self,
+        path: &P,
+        lookup: Lookup,
+        t: f64,
+    ) -> CameraSample {
         match lookup {
             Lookup::Nearest => self.nearest(t),
             Lookup::Linear => self.linear(t),

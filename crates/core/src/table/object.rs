@@ -21,7 +21,7 @@ use glam::{DMat4, DVec3};
 
 use super::{CameraTable, Lookup};
 use crate::motion::Aabb;
-use crate::path::CameraPath;
+use crate::sampled::TimeSampled;
 use crate::tolerance::{BOUND_ROUNDOFF_ULPS, UNIT_ROUNDOFF};
 
 /// Samples per table cell of the object bound.
@@ -65,15 +65,15 @@ impl ObjectBudget {
 }
 
 /// e(t): the largest distance over the box's corners between the lookup and the path.
-fn error_at(
+fn error_at<P: TimeSampled + ?Sized>(
     table: &CameraTable,
-    path: &CameraPath,
+    path: &P,
     lookup: Lookup,
     corners: &[DVec3],
     t: f64,
 ) -> f64 {
     let l = table.lookup(path, lookup, t).world_from_camera;
-    let m = path.world_from_camera(t);
+    let m = path.sample(t).world_from_camera;
     corners
         .iter()
         .map(|c| crate::linalg::length3(l.transform_point3(*c) - m.transform_point3(*c)))
@@ -83,7 +83,12 @@ fn error_at(
 impl CameraTable {
     /// The world-space error bound of this table for an object with box `object` in
     /// object space, placed along `path` ([module docs](self)): 0 for `Exact`.
-    pub fn object_error_bound(&self, path: &CameraPath, lookup: Lookup, object: &Aabb) -> f64 {
+    pub fn object_error_bound<P: TimeSampled + ?Sized>(
+        &self,
+        path: &P,
+        lookup: Lookup,
+        object: &Aabb,
+    ) -> f64 {
         if lookup == Lookup::Exact || object.is_empty() {
             return 0.0;
         }
@@ -133,15 +138,15 @@ impl CameraTable {
     /// entry for an object static over the shutter, 2 for `Exact`. When no table up to
     /// the cap meets the budget the cap is returned with its bound (an object that
     /// passes the lens is not an error; its bound says how far it is off).
-    pub fn auto_object(
-        path: &CameraPath,
+    pub fn auto_object<P: TimeSampled + ?Sized>(
+        path: &P,
         open: f64,
         close: f64,
         lookup: Lookup,
         object: &Aabb,
         budget: ObjectBudget,
     ) -> (CameraTable, f64) {
-        if open == close || super::auto::static_within(path, open, close) {
+        if open == close || path.is_static_within(open, close) {
             return (Self::uniform(path, open, close, 1), 0.0);
         }
         if lookup == Lookup::Exact {
