@@ -224,7 +224,11 @@ impl<V: ChannelValue> Channel<V> {
         };
         match self {
             Channel::Constant(_) => true,
-            Channel::Step(k) | Channel::Linear(k) => {
+            Channel::Step(k) => {
+                let (i0, i1) = (k.key_at(a), k.key_at(b));
+                k.values[i0..=i1.max(i0)].iter().all(|&v| v == k.values[i0])
+            }
+            Channel::Linear(k) => {
                 let r = range(&k.times);
                 let v0 = k.values[*r.start()];
                 k.values[r].iter().all(|&v| v == v0)
@@ -469,5 +473,86 @@ impl TimeSampled for AnimatedTransform {
 
     fn is_static_within(&self, a: f64, b: f64) -> bool {
         AnimatedTransform::is_static_within(self, a, b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn track(times: &[f64], xs: &[f64]) -> Track<DVec3> {
+        Track::new(
+            times.to_vec(),
+            xs.iter().map(|&x| DVec3::new(x, 0.0, 0.0)).collect(),
+        )
+        .unwrap()
+    }
+
+    /// STEP is right-continuous and holds the ends; a key repeating its value is no jump.
+    #[test]
+    fn step_holds_each_value_until_the_next_key() {
+        let c = Channel::Step(track(&[0.0, 1.0, 2.0, 3.0], &[4.0, 5.0, 5.0, 7.0]));
+        for (t, x) in [
+            (-1.0, 4.0),
+            (0.0, 4.0),
+            (0.99, 4.0),
+            (1.0, 5.0),
+            (2.5, 5.0),
+            (3.0, 7.0),
+            (9.0, 7.0),
+            (f64::NAN, 4.0),
+        ] {
+            assert_eq!(c.sample(t).x, x, "t = {t}");
+        }
+        assert_eq!(c.jump_times(), vec![1.0, 3.0]);
+        assert_eq!(
+            c.frozen_at(1.5),
+            Channel::Constant(DVec3::new(5.0, 0.0, 0.0))
+        );
+        assert!(c.is_constant_within(1.0, 2.9) && c.is_constant_within(1.2, 2.8));
+        assert!(!c.is_constant_within(1.0, 3.0));
+        assert!(!c.is_constant_within(0.5, 1.5));
+    }
+
+    /// LINEAR is constant on [a, b] exactly when the keys shaping it agree.
+    #[test]
+    fn linear_constancy_reads_the_keys_that_shape_the_interval() {
+        let c = Channel::Linear(track(&[0.0, 1.0, 2.0], &[1.0, 1.0, 3.0]));
+        assert_eq!(c.sample(1.5).x, 2.0);
+        assert!(c.is_constant_within(-5.0, 1.0) && c.is_constant_within(0.2, 0.8));
+        assert!(!c.is_constant_within(0.5, 1.5));
+        assert!(c.is_constant_within(2.0, 4.0) && c.is_constant_within(3.0, 4.0));
+        assert!(c.moves());
+        assert!(!Channel::Linear(track(&[0.0, 1.0], &[2.0, 2.0])).moves());
+    }
+
+    /// Tracks refuse what glTF forbids: counts that differ, times that do not increase.
+    #[test]
+    fn tracks_are_checked() {
+        let v = vec![DVec3::ZERO; 2];
+        assert!(Track::new(vec![0.0], v.clone()).is_err());
+        assert!(Track::new(vec![1.0, 1.0], v.clone()).is_err());
+        assert!(Track::new(vec![0.0, f64::NAN], v).is_err());
+        assert_eq!(Track::<DVec3>::new(vec![], vec![]), Err(PathError::NoKeys));
+    }
+
+    /// A Hermite rotation whose sum passes through 0 falls back to the key before, never
+    /// NaN.
+    #[test]
+    fn a_degenerate_cubic_rotation_is_never_nan() {
+        use crate::scheme::cubic::HermiteKey;
+        let key = |time: f64, value: DQuat, tangent: DQuat| HermiteKey {
+            time,
+            in_tangent: tangent,
+            value,
+            out_tangent: tangent,
+        };
+        // q(½) = ½·q₀ + ½·q₁ + ⅛·(b₀ − a₁) = 0 for q₁ = −q₀ and zero tangents.
+        let q0 = DQuat::IDENTITY;
+        let h =
+            HermiteTrack::new(vec![key(0.0, q0, DQuat::ZERO), key(1.0, -q0, DQuat::ZERO)]).unwrap();
+        let c = Channel::Cubic(h);
+        assert_eq!(c.sample(0.5), q0);
+        assert!(c.sample(0.25).is_finite());
     }
 }

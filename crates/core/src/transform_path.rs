@@ -297,6 +297,7 @@ impl TransformPath {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sampled::TimeSampled;
     use glam::{DQuat, DVec3};
 
     fn key(time: f64, angle: f64, x: f64) -> TransformKey {
@@ -348,5 +349,47 @@ mod tests {
             TransformPath::new(Scheme::TrsSlerp, &[]),
             Err(PathError::NoKeys)
         );
+    }
+
+    fn at(time: f64, x: f64) -> TransformKey {
+        TransformKey {
+            time,
+            world_from_object: DMat4::from_translation(DVec3::new(x, 0.0, 0.0)),
+        }
+    }
+
+    /// Keys at one time cut the path: right-continuous pieces, windows split at the jumps
+    /// strictly inside the shutter, a zero-length piece (three keys at 0.5) dropped.
+    #[test]
+    fn equal_times_are_jumps_and_windows_split_there() {
+        let keys = [
+            at(0.0, 0.0),
+            at(0.5, 1.0),
+            at(0.5, 9.0),
+            at(0.5, 4.0),
+            at(1.0, 5.0),
+        ];
+        let p = TransformPath::new(Scheme::TrsSlerp, &keys).unwrap();
+        assert_eq!(p.jump_times().collect::<Vec<_>>(), vec![0.5]);
+        assert_eq!(p.pieces().count(), 2);
+        assert_eq!(p.world_from_object(0.25).w_axis.x, 0.5);
+        assert_eq!(p.world_from_object(0.5).w_axis.x, 4.0);
+        assert_eq!(p.world_from_object(0.75).w_axis.x, 4.5);
+        assert_eq!(p.piece_at(0.25).sample(0.5).world_from_camera.w_axis.x, 1.0);
+        assert_eq!(p.windows(0.0, 1.0), vec![(0.0, 0.5), (0.5, 1.0)]);
+        assert_eq!(p.windows(0.5, 1.0), vec![(0.5, 1.0)]);
+        assert_eq!(p.windows(0.0, 0.5), vec![(0.0, 0.5)]);
+        assert_eq!(p.windows(0.7, 0.7), vec![(0.7, 0.7)]);
+        assert!(p.try_as_camera_path().is_none() && !p.is_static());
+        assert!(p.world_from_object(f64::NAN).is_finite());
+        let still = TransformPath::new(Scheme::TrsSlerp, &[at(0.0, 2.0), at(0.0, 2.0)]).unwrap();
+        assert!(still.is_static());
+        let jump = TransformPath::new(Scheme::TrsSlerp, &[at(0.0, 2.0), at(0.0, 3.0)]).unwrap();
+        assert!(!jump.is_static());
+        assert_eq!(jump.world_from_object(-1.0).w_axis.x, 2.0);
+        // A refusal after a jump names its key in the whole list.
+        let bad = [at(0.0, 0.0), at(1.0, 1.0), at(1.0, 2.0), at(0.5, 3.0)];
+        let e = TransformPath::new(Scheme::TrsSlerp, &bad).unwrap_err();
+        assert!(matches!(e, PathError::Key { key: 3, .. }), "{e}");
     }
 }
