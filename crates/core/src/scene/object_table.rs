@@ -71,24 +71,38 @@ impl CameraDesc {
             return Err(PathError::JumpInShutter { time });
         }
         let piece = motion.piece_at(open);
-        self.table_policy(
+        self.window_table(
             piece,
             (open, close),
             motion.is_static(),
+            object,
             width,
             height,
-            || {
-                let budget = self.window_budget(piece, (open, close), object, width, height);
-                Ok(CameraTable::auto_object(
-                    piece,
-                    open,
-                    close,
-                    self.lookup,
-                    object,
-                    budget,
-                ))
-            },
         )
+    }
+
+    /// The table policy of `piece` over `window` (the one a frame's camera has,
+    /// [`CameraDesc::frame_table`]), `auto` against the piece's budget there.
+    fn window_table(
+        &self,
+        piece: &MotionPiece,
+        window: (f64, f64),
+        is_static: bool,
+        object: &Aabb,
+        width: u32,
+        height: u32,
+    ) -> Result<FrameTable, PathError> {
+        self.table_policy(piece, window, is_static, width, height, || {
+            let budget = self.window_budget(piece, window, object, width, height);
+            Ok(CameraTable::auto_object(
+                piece,
+                window.0,
+                window.1,
+                self.lookup,
+                object,
+                budget,
+            ))
+        })
     }
 
     /// One table a window of the shutter ([`TransformPath::windows`]): each covers only
@@ -119,18 +133,7 @@ impl CameraDesc {
                 let piece = motion.piece_at(open);
                 let is_static = piece.is_static_within(open, close);
                 let table =
-                    self.table_policy(piece, (open, close), is_static, width, height, || {
-                        let budget =
-                            self.window_budget(piece, (open, close), object, width, height);
-                        Ok(CameraTable::auto_object(
-                            piece,
-                            open,
-                            close,
-                            self.lookup,
-                            object,
-                            budget,
-                        ))
-                    })?;
+                    self.window_table(piece, (open, close), is_static, object, width, height)?;
                 Ok(WindowTable { open, close, table })
             })
             .collect()
