@@ -58,9 +58,10 @@ const KNOWN_EXTENSIONS: [&str; 2] = ["KHR_lights_punctual", "KHR_materials_emiss
 /// # Errors
 /// A [`GltfError`] naming the file and the glTF object: an unreadable, truncated or
 /// invalid file, a missing or short buffer, an accessor out of range or holding NaN, a
-/// primitive that is not triangles, a sampler that is not `LINEAR` or holds NaN, a
-/// motion that is no exact Shutter path, a named camera node absent or without camera,
-/// an extension required but not read.
+/// primitive that is not triangles, a sampler that holds NaN or whose output count is
+/// not its input's (3× for `CUBICSPLINE`), a camera animated by `STEP`/`CUBICSPLINE` or
+/// under an animated ancestor, a named camera node absent or without camera, an
+/// extension required but not read.
 pub fn read_gltf(file: &Path, camera_node: Option<&str>) -> Result<GltfShot, GltfError> {
     let doc = Document::open(file)?;
     // The gltf crate refuses the extensions it does not know; this refuses those it
