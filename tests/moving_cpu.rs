@@ -6,7 +6,7 @@ mod moving_common;
 
 use moving_common::{
     boundary_pixel, card_grid, check_ray_list, oracle, oracle_with, ray_list, scene, tracking_shot,
-    TwoWindows, JUMPING_TEAPOT, STILL, THREE_MOVERS,
+    TwoWindows, JUMPING_TEAPOT, KEYED_JUMP, STILL, THREE_MOVERS,
 };
 use shutter_core::Lookup;
 use shutter_render::trace_rays_cpu;
@@ -151,4 +151,21 @@ fn windows_that_do_not_tile_the_shutter_are_refused() {
             "{m}"
         );
     }
+}
+
+/// A jump keyed in the scene file (two keys at one time) through the scene's own tables
+/// (`CameraDesc::object_tables`: one window each side, `auto` sized): two instances over
+/// one tree, and the CPU reference's sample-0 hits equal the brute-force oracle's with
+/// the teapot placed by its exact f64 path at each ray's time.
+#[test]
+fn a_keyed_jump_renders_each_window_against_the_oracle() {
+    let desc = scene(KEYED_JUMP);
+    let s = &desc.image;
+    let scene = Scene::load(&desc).unwrap();
+    assert_eq!((scene.instance_count(), scene.blas_count()), (2, 1));
+    let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
+    let job = RenderJob::new(&scene, &camera, s).unwrap();
+    let image = render_cpu(&job, &mut |_, _| {});
+    let verdict = oracle(&desc, &scene, &camera, &image, 992);
+    verdict.check("CPU");
 }

@@ -567,3 +567,52 @@ pub fn boundary_pixel(desc: &SceneDesc) -> (u32, f32) {
     }
     panic!("no pixel sees the teapot only after the jump");
 }
+
+/// The teapot of [`JUMPING_TEAPOT`] keyed in the scene file with a jump: two keys at
+/// t = 0.5 (the scene format's jump rule), so it slides left over [0, ½), then appears
+/// far to the right, turned, and slides on over [½, 1]; the tables are the scene's own
+/// (`auto`, one per window through `CameraDesc::object_tables`).
+pub const KEYED_JUMP: &str = r#"
+[image]
+width = 96
+height = 64
+spp = 1
+[camera]
+shutter = [0.0, 1.0]
+[[camera.keys]]
+time = 0.0
+eye = [0.0, 0.5, 7.0]
+look = [0.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov = 45.0
+[[mesh]]
+path = "MESHES/teapot.obj"
+scheme = "trs-slerp"
+[[mesh.keys]]
+time = 0.0
+scale = [0.15, 0.15, 0.15]
+translate = [-2.2, 0.2, 0.0]
+[[mesh.keys]]
+time = 0.5
+scale = [0.15, 0.15, 0.15]
+translate = [-1.4, 0.4, 0.0]
+[[mesh.keys]]
+time = 0.5
+scale = [0.15, 0.15, 0.15]
+rotate = { axis = [0.0, 1.0, 0.0], degrees = 60.0 }
+translate = [1.5, -0.3, 0.5]
+[[mesh.keys]]
+time = 1.0
+scale = [0.15, 0.15, 0.15]
+rotate = { axis = [0.0, 1.0, 0.0], degrees = 30.0 }
+translate = [2.2, 0.0, 0.5]
+[[mesh]]
+path = "MESHES/floor.obj"
+scale = [6.0, 1.0, 6.0]
+translate = [0.0, -1.5, 0.0]
+[sun]
+direction = [0.3, 1.0, 0.8]
+irradiance = [2.0, 2.0, 2.0]
+[sky]
+radiance = [0.3, 0.4, 0.5]
+"#;

@@ -14,8 +14,6 @@ use std::path::Path;
 use std::sync::Arc;
 
 use crate::scene::{MeshDesc, MeshSource, Sun};
-use crate::scheme::Scheme;
-use crate::transform_path::{TransformKey, TransformPath};
 
 mod accessor;
 mod animation;
@@ -60,9 +58,10 @@ const KNOWN_EXTENSIONS: [&str; 2] = ["KHR_lights_punctual", "KHR_materials_emiss
 /// # Errors
 /// A [`GltfError`] naming the file and the glTF object: an unreadable, truncated or
 /// invalid file, a missing or short buffer, an accessor out of range or holding NaN, a
-/// primitive that is not triangles, a sampler that is not `LINEAR` or holds NaN, a
-/// motion that is no exact Shutter path, a named camera node absent or without camera,
-/// an extension required but not read.
+/// primitive that is not triangles, a sampler that holds NaN or whose output count is
+/// not its input's (3× for `CUBICSPLINE`), a camera animated by `STEP`/`CUBICSPLINE` or
+/// under an animated ancestor, a named camera node absent or without camera, an
+/// extension required but not read.
 pub fn read_gltf(file: &Path, camera_node: Option<&str>) -> Result<GltfShot, GltfError> {
     let doc = Document::open(file)?;
     // The gltf crate refuses the extensions it does not know; this refuses those it
@@ -98,25 +97,16 @@ pub fn read_gltf(file: &Path, camera_node: Option<&str>) -> Result<GltfShot, Glt
         let Some(mesh) = nodes[i].mesh() else {
             continue;
         };
-        let keys = animation::world_keys(&doc, &hierarchy, &tracks, &world, i)?;
-        let (world_from_object, motion) = match keys {
-            Some(k) if k.len() >= 2 => {
-                let keys: Vec<TransformKey> = k
-                    .iter()
-                    .map(|&(time, world_from_object)| TransformKey {
-                        time,
-                        world_from_object,
-                    })
-                    .collect();
-                let path = TransformPath::new(Scheme::TrsSlerp, &keys).map_err(|e| {
-                    doc.error(
-                        format!("nodes[{i}]"),
-                        format!("its motion is no trs-slerp path: {e}"),
-                    )
-                })?;
-                (k[0].1, Some(path))
-            }
-            Some(k) => (k[0].1, None),
+        let motion = animation::world_motion(&doc, &hierarchy, &tracks, i)?;
+        let (world_from_object, motion) = match motion {
+            Some(path) => match path.try_as_camera_path() {
+                Some(p) if p.keys().len() < 2 => (p.key_matrices()[0], None),
+                Some(p) => (p.key_matrices()[0], Some(path)),
+                None => {
+                    let t0 = path.key_times().next().unwrap_or(start_time);
+                    (path.world_from_object(t0), Some(path))
+                }
+            },
             None => (world[i], None),
         };
         for p in &primitives[mesh.index()] {
@@ -147,3 +137,5 @@ pub fn read_gltf(file: &Path, camera_node: Option<&str>) -> Result<GltfShot, Glt
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_anim;
