@@ -21,6 +21,9 @@ override SCENE_LIGHTS: u32 = 3u;
 // 1 when the scene has moving meshes (instances), 0 otherwise: a static scene's kernel
 // folds the instance loop away and traverses its one tree exactly as before.
 override SCENE_INSTANCES: u32 = 1u;
+// 1 when some triangle is single-sided (SINGLE_SIDED_BIT), 0 otherwise: a scene of
+// double-sided triangles folds the facing test of intersect_triangle away.
+override SCENE_SINGLE_SIDED: u32 = 1u;
 
 // Parts of the render kernel switched off to measure where its time goes (the benchmark's
 // breakdown; 0 in every render): PROFILE_NO_SHADOW_TRACE takes every shadow ray as
@@ -44,6 +47,11 @@ const TRIANGLE_CHUNK: u32 = 2097152u;
 const MISS: u32 = 0xffffffffu;
 // Set in a primitive id when a camera ray hit area light number (id & ~LIGHT_HIT_BIT).
 const LIGHT_HIT_BIT: u32 = 0x80000000u;
+// Set in Triangle.material for a single-sided triangle: it exists only seen from its
+// front, where Möller–Trumbore's det = −d · (e1 × e2) > 0. The material index is the
+// word without it (MATERIAL_INDEX_MASK).
+const SINGLE_SIDED_BIT: u32 = 0x80000000u;
+const MATERIAL_INDEX_MASK: u32 = 0x7fffffffu;
 // Depth of the traversal stack; obvhs's CwBvh::validate asserts the tree is shallower.
 const STACK_SIZE: u32 = 32u;
 // Most invocations in a workgroup (host: MAX_WORKGROUP_INVOCATIONS in gpu.rs).
@@ -78,6 +86,7 @@ const WARP_BIAS: u32 = 4u;
 // stored as v0 and the edges e1 = v1 − v0, e2 = v2 − v0, in BVH leaf order.
 struct Triangle {
     v0: vec3<f32>,
+    // Material index | SINGLE_SIDED_BIT (the index is 0 in a moving mesh's tree).
     material: u32,
     e1: vec3<f32>,
     _pad0: u32,

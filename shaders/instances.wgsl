@@ -165,5 +165,5 @@ fn surface_at(primitive: u32, time: f32) -> Surface {
         return Surface(inst.material, cross(e1, e2));
     }
     let tri = triangle_at(primitive);
-    return Surface(tri.material, cross(tri.e1, tri.e2));
+    return Surface(tri.material & MATERIAL_INDEX_MASK, cross(tri.e1, tri.e2));
 }

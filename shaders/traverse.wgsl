@@ -124,12 +124,16 @@ fn triangle_at(i: u32) -> Triangle {
     }
 }
 
-// Möller–Trumbore (1997); the distance if tmin < t < tmax, else NO_HIT_DISTANCE.
-// CPU twin: crates/render/src/cpu.rs intersect_triangle.
+// Möller–Trumbore (1997); the distance if tmin < t < tmax, else NO_HIT_DISTANCE. A
+// single-sided triangle seen from its back (det < 0: the ray runs along e1 × e2) is not
+// there, for every ray. CPU twin: crates/render/src/cpu.rs intersect_triangle.
 fn intersect_triangle(tri: Triangle, ray: TraversalRay, tmax: f32) -> f32 {
     let pvec = cross(ray.direction, tri.e2);
     let det = dot(tri.e1, pvec);
     if det == 0.0 {
+        return NO_HIT_DISTANCE;
+    }
+    if SCENE_SINGLE_SIDED != 0u && det < 0.0 && (tri.material & SINGLE_SIDED_BIT) != 0u {
         return NO_HIT_DISTANCE;
     }
     let inv_det = 1.0 / det;

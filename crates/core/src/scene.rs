@@ -224,6 +224,14 @@ pub struct MeshDesc {
     pub albedo: DVec3,
     /// Emitted radiance, linear RGB.
     pub emission: DVec3,
+    /// Whether both sides of each triangle are surfaces (true: every TOML mesh unless
+    /// `double_sided = false`, and glTF's `doubleSided: true`). A single-sided triangle
+    /// (glTF 2.0 §3.9.5 `doubleSided: false`, the glTF default) exists only seen from
+    /// its front, the side its counter-clockwise winding faces (§3.7.2.1: e1 × e2 in
+    /// object space; a world_from_object of negative determinant reverses the winding in
+    /// world space): from the back, camera and shadow rays pass through it and it emits
+    /// nothing.
+    pub double_sided: bool,
 }
 
 /// A directional light with hard shadows.

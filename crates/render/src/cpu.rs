@@ -15,20 +15,23 @@ use crate::image::Image;
 use crate::instance::Instance;
 use crate::job::RenderJob;
 use crate::layout::{
-    AreaLight, RenderMode, TraceHit, TraceRay, Triangle, LIGHT_HIT_BIT, MISS, TLAS_STATIC,
+    AreaLight, RenderMode, TraceHit, TraceRay, Triangle, LIGHT_HIT_BIT, MATERIAL_INDEX_MASK, MISS,
+    SINGLE_SIDED_BIT, TLAS_STATIC,
 };
 use crate::sampling::{sample_1d, sample_2d, DIM_LIGHT, DIM_PIXEL, DIM_TIME};
 use crate::scene::Scene;
 use crate::twin::{tan_half_fov, CameraTwin};
 
 /// intersect_triangle of traverse.wgsl (Möller–Trumbore): t if 0 < t < tmax, else ∞.
+/// A single-sided triangle ([`SINGLE_SIDED_BIT`]) seen from its back (det < 0: the ray
+/// runs along e1 × e2) is not there.
 #[inline]
 pub(crate) fn intersect_triangle(tri: &Triangle, origin: Vec3, direction: Vec3, tmax: f32) -> f32 {
     let e1 = Vec3::from_array(tri.e1);
     let e2 = Vec3::from_array(tri.e2);
     let pvec = direction.cross(e2);
     let det = e1.dot(pvec);
-    if det == 0.0 {
+    if det == 0.0 || (det < 0.0 && tri.material & SINGLE_SIDED_BIT != 0) {
         return f32::INFINITY;
     }
     let inv_det = 1.0 / det;
@@ -226,7 +229,7 @@ pub(crate) fn any_hit(
 fn surface(scene: &Scene, slot: u32, time: f32) -> (u32, Vec3) {
     if let Some(tri) = scene.triangles.get(slot as usize) {
         return (
-            tri.material,
+            tri.material & MATERIAL_INDEX_MASK,
             Vec3::from_array(tri.e1).cross(Vec3::from_array(tri.e2)),
         );
     }
@@ -616,6 +619,44 @@ mod tests {
         assert!(panicked, "the lost materials should have panicked");
     }
 
+    /// Möller–Trumbore's facing test against closed forms: the triangle (0,0,0),
+    /// (1,0,0), (0,1,0) (e1 × e2 = +z) is met at t = 2 from z = +2 looking down −z (its
+    /// front) and from z = −2 looking up +z (its back) when double-sided; single-sided,
+    /// whatever its material index, only from the front.
+    #[test]
+    fn a_single_sided_triangle_is_met_from_its_front_only() {
+        let tri = |material| Triangle {
+            v0: [0.0; 3],
+            material,
+            e1: [1.0, 0.0, 0.0],
+            e2: [0.0, 1.0, 0.0],
+            ..Default::default()
+        };
+        let p = Vec3::new(0.25, 0.5, 0.0);
+        let inf = f32::INFINITY;
+        for (material, from_back) in [
+            (0, 2.0),
+            (7, 2.0),
+            (SINGLE_SIDED_BIT, inf),
+            (7 | SINGLE_SIDED_BIT, inf),
+        ] {
+            let t = tri(material);
+            let front = intersect_triangle(&t, p + 2.0 * Vec3::Z, -Vec3::Z, inf);
+            let back = intersect_triangle(&t, p - 2.0 * Vec3::Z, Vec3::Z, inf);
+            assert_eq!((front, back), (2.0, from_back), "material {material:#x}");
+            // Oblique, through the same point from either side: t = |(1, 1, 2)| · 1.
+            let d = Vec3::new(-1.0, -1.0, -2.0).normalize();
+            let front = intersect_triangle(&t, p - 6f32.sqrt() * d, d, inf);
+            let back = intersect_triangle(&t, p + 6f32.sqrt() * d, -d, inf);
+            assert!((front - 6f32.sqrt()).abs() < 1e-5, "{front}");
+            assert_eq!(
+                back == inf,
+                from_back == inf,
+                "material {material:#x}: {back}"
+            );
+        }
+    }
+
     /// Both of [`row_tracer`]'s variants give the same bits on every pixel (the
     /// x86-64-v3 build may not reorder or fuse the baseline's arithmetic): 3,000
     /// scattered triangles (a tree several levels deep), an area light and a sun, so
@@ -663,7 +704,18 @@ mod tests {
             }],
             sky: DVec3::splat(0.1),
         };
-        let scene = Scene::from_triangles(&tris, &mats, &m, &lighting, DVec3::ZERO).unwrap();
+        // Material 1 single-sided: the facing test runs in both variants too.
+        let scene = Scene::from_sided_triangles(
+            &tris,
+            &mats,
+            &m,
+            &[false, true],
+            &lighting,
+            DVec3::ZERO,
+            crate::scene::default_build_params(),
+        )
+        .unwrap();
+        assert!(scene.has_single_sided());
         let k0 = Key::look_at(
             0.0,
             DVec3::new(0.0, 0.5, 1.0),

@@ -22,6 +22,15 @@ pub const MAX_WORKGROUP_INVOCATIONS: u32 = 64;
 /// literal); the host maps it back to `f32::INFINITY`.
 pub const NO_HIT_DISTANCE: f32 = f32::MAX;
 
+/// `SINGLE_SIDED_BIT`: set in [`Triangle::material`] for a triangle of a single-sided
+/// material, which exists only seen from its front: where Möller–Trumbore's determinant
+/// e1 · (d × e2) = −d · (e1 × e2) is positive, the ray running against e1 × e2 (glTF 2.0
+/// §3.7.2.1's counter-clockwise front; the host stores the triangle so that this holds).
+pub const SINGLE_SIDED_BIT: u32 = 0x8000_0000;
+/// `MATERIAL_INDEX_MASK`: [`Triangle::material`] without [`SINGLE_SIDED_BIT`], the
+/// material index.
+pub const MATERIAL_INDEX_MASK: u32 = !SINGLE_SIDED_BIT;
+
 /// `MISS`: a primitive id that means no hit.
 pub const MISS: u32 = u32::MAX;
 /// `LIGHT_HIT_BIT`: set in a primitive id when a camera ray saw area light `id & !LIGHT_HIT_BIT`.
@@ -100,7 +109,8 @@ impl LightSet {
 pub struct Triangle {
     /// First vertex.
     pub v0: [f32; 3],
-    /// Material index.
+    /// Material index ([`MATERIAL_INDEX_MASK`]; 0 in a moving mesh's tree, whose
+    /// instance holds the index), | [`SINGLE_SIDED_BIT`] for a single-sided triangle.
     pub material: u32,
     /// v1 − v0.
     pub e1: [f32; 3],

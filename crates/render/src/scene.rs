@@ -5,7 +5,7 @@ use std::borrow::Cow;
 use std::path::Path;
 use std::time::Duration;
 
-use glam::{DVec3, Vec3A};
+use glam::{DMat3, DVec3, Vec3A};
 use obvhs::cwbvh::CwBvh;
 use obvhs::BvhBuildParams;
 use shutter_core::scene::{self, MeshSource, SceneDesc, Sun};
@@ -67,6 +67,9 @@ pub struct Scene {
     /// The top level: the static tree (when it has triangles), then a tree over the
     /// instances' motion boxes.
     pub(crate) tlas: Tlas,
+    /// True when some triangle, static or moving, is single-sided
+    /// ([`layout::SINGLE_SIDED_BIT`]).
+    single_sided: bool,
     build_time: Duration,
 }
 
@@ -78,6 +81,15 @@ impl Scene {
     /// file, and its object table for a `desc.image` frame ([`CameraDesc::object_table`]).
     /// Input triangle indices ([`Scene::original_index`]) count every mesh's triangles in
     /// file order.
+    ///
+    /// A mesh that is not `double_sided` gets [`layout::SINGLE_SIDED_BIT`] on its
+    /// triangles, which then exist only where the ray runs against e1 × e2: its
+    /// object-space front (counter-clockwise winding, glTF 2.0 §3.7.2.1). A moving mesh's
+    /// tree is traversed in object space, where that holds as stored, whatever the sign of
+    /// det world_from_object (the ray's d·(e1 × e2) keeps its sign under M⁻¹ and the
+    /// normal's cofactor transform). A static mesh is stored in world space, where a
+    /// negative determinant reverses the winding (M·e1 × M·e2 = det M · M⁻ᵀ(e1 × e2)):
+    /// its single-sided triangles are stored as (v0, v2, v1), front kept in front.
     ///
     /// [`CameraDesc::object_table`]: shutter_core::scene::CameraDesc::object_table
     ///
@@ -92,6 +104,7 @@ impl Scene {
         let mut triangle_material = Vec::new();
         let mut static_input = Vec::new();
         let mut materials = Vec::new();
+        let mut single_sided = Vec::new();
         let mut moving = Vec::new();
         let mut input = 0u32;
         for (mi, mesh) in desc.meshes.iter().enumerate() {
@@ -100,14 +113,17 @@ impl Scene {
                 albedo: mesh.albedo,
                 emission: mesh.emission,
             });
+            single_sided.push(!mesh.double_sided);
             if let Some(motion) = mesh.motion.as_ref().filter(|p| !p.is_static()) {
                 let first = input;
                 input += tris.len() as u32;
                 moving.push((mi, motion, tris, first));
                 continue;
             }
+            let m = &mesh.world_from_object;
+            let reversed = !mesh.double_sided && DMat3::from_mat4(*m).determinant() < 0.0;
             for &[a, b, c] in tris.iter() {
-                let m = &mesh.world_from_object;
+                let (b, c) = if reversed { (c, b) } else { (b, c) };
                 let w = [
                     m.transform_point3(a),
                     m.transform_point3(b),
@@ -131,12 +147,14 @@ impl Scene {
             area_lights: desc.area_lights.clone(),
             sky: desc.sky,
         };
-        let mut scene = Scene::from_triangles(
+        let mut scene = Scene::from_sided_triangles(
             &triangles,
             &triangle_material,
             &materials,
+            &single_sided,
             &lighting,
             origin,
+            default_build_params(),
         )?;
         if !moving.is_empty() {
             for slot in &mut scene.original {
@@ -167,14 +185,21 @@ impl Scene {
         first: u32,
     ) -> Result<(), RenderError> {
         let mesh = &desc.meshes[mi];
+        // One tree per source and sidedness (the bit is in the tree's triangles).
         let shared = desc.meshes[..mi]
             .iter()
             .filter(|m| m.motion.as_ref().is_some_and(|p| !p.is_static()))
-            .position(|m| m.source.same_data(&mesh.source));
+            .position(|m| m.source.same_data(&mesh.source) && m.double_sided == mesh.double_sided);
+        let word = if mesh.double_sided {
+            0
+        } else {
+            layout::SINGLE_SIDED_BIT
+        };
+        self.single_sided |= !mesh.double_sided;
         let blas = match shared {
             Some(k) => self.instances[k].blas,
             None => {
-                let (blas, time) = Blas::build(&to_f32(tris), |_| 0, default_build_params())?;
+                let (blas, time) = Blas::build(&to_f32(tris), |_| word, default_build_params())?;
                 self.build_time += time;
                 self.blases.push(blas);
                 self.blases.len() - 1
@@ -205,9 +230,9 @@ impl Scene {
         Ok(())
     }
 
-    /// Build a scene from world-space triangles, each with an index into `materials`,
-    /// traced relative to `origin` (normally [`CameraDesc::render_origin`], which is also
-    /// [`crate::FrameCamera::origin`]).
+    /// Build a scene from world-space triangles, each with an index into `materials`
+    /// (every one double-sided), traced relative to `origin` (normally
+    /// [`CameraDesc::render_origin`], which is also [`crate::FrameCamera::origin`]).
     ///
     /// [`CameraDesc::render_origin`]: shutter_core::scene::CameraDesc::render_origin
     ///
@@ -243,6 +268,33 @@ impl Scene {
         origin: DVec3,
         params: BvhBuildParams,
     ) -> Result<Scene, RenderError> {
+        Scene::from_sided_triangles(
+            triangles,
+            triangle_material,
+            materials,
+            &vec![false; materials.len()],
+            lighting,
+            origin,
+            params,
+        )
+    }
+
+    /// [`Scene::from_triangles_with`] where material k is single-sided when
+    /// `single_sided[k]`: its triangles get [`layout::SINGLE_SIDED_BIT`] and exist only
+    /// where the ray runs against e1 × e2 of the triangle as given.
+    ///
+    /// # Errors
+    /// As [`Scene::from_triangles`].
+    pub(crate) fn from_sided_triangles(
+        triangles: &[[DVec3; 3]],
+        triangle_material: &[u32],
+        materials: &[Material],
+        single_sided: &[bool],
+        lighting: &Lighting,
+        origin: DVec3,
+        params: BvhBuildParams,
+    ) -> Result<Scene, RenderError> {
+        debug_assert_eq!(materials.len(), single_sided.len());
         if triangles.len() != triangle_material.len() {
             return Err(RenderError::Scene(format!(
                 "{} triangles but {} material indices",
@@ -279,7 +331,15 @@ impl Scene {
                 v2: Vec3A::from((t[2] - origin).as_vec3()),
             })
             .collect();
-        let (blas, build_time) = Blas::build(&render, |i| triangle_material[i], params)?;
+        let word = |i: usize| {
+            let k = triangle_material[i];
+            if single_sided[k as usize] {
+                k | layout::SINGLE_SIDED_BIT
+            } else {
+                k
+            }
+        };
+        let (blas, build_time) = Blas::build(&render, word, params)?;
         let Blas {
             bvh,
             triangles: gpu_triangles,
@@ -314,6 +374,9 @@ impl Scene {
             )
         });
         let tlas = Tlas::build(&[], !gpu_triangles.is_empty());
+        let single_sided = gpu_triangles
+            .iter()
+            .any(|t| t.material & layout::SINGLE_SIDED_BIT != 0);
         Ok(Scene {
             origin,
             bvh,
@@ -326,6 +389,7 @@ impl Scene {
             blases: Vec::new(),
             instances: Vec::new(),
             tlas,
+            single_sided,
             build_time,
         })
     }
@@ -349,6 +413,12 @@ impl Scene {
     /// True when some mesh moves during the shutter.
     pub fn has_moving_meshes(&self) -> bool {
         !self.instances.is_empty()
+    }
+
+    /// True when some triangle is single-sided (its mesh is not `double_sided`): the
+    /// GPU kernel keeps its facing test only then (`SCENE_SINGLE_SIDED`).
+    pub fn has_single_sided(&self) -> bool {
+        self.single_sided
     }
 
     /// The instance owning global slot `slot` (≥ the static triangles' count).

@@ -6,29 +6,33 @@
 //!   (1 when absent).
 //! - Metallic, roughness, alpha, clearcoat and the like are not modelled and ignored
 //!   silently; every texture is ignored, with one warning naming the textured slots.
-//! - `doubleSided`: Shutter shades and emits from both sides of every triangle today, so
-//!   a single-sided material is rendered double-sided, with a warning naming it.
+//! - `doubleSided` (§3.9.5, false when absent): a single-sided material's triangles
+//!   exist only seen from their front, the counter-clockwise side (§3.7.2.1; a node of
+//!   negative determinant reverses the winding): from the back, rays pass through them
+//!   and they emit nothing ([`MeshDesc::double_sided`](crate::scene::MeshDesc::double_sided)).
 
 use glam::DVec3;
 
-/// A material: Shutter's albedo and emission.
+/// A material: Shutter's albedo, emission and sidedness.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct Material {
     pub(super) albedo: DVec3,
     pub(super) emission: DVec3,
+    pub(super) double_sided: bool,
 }
 
-/// glTF's default material (§3.9.6: base colour 1, no emission).
+/// glTF's default material (§3.9.6: every property's default, so base colour 1, no
+/// emission, and single-sided).
 pub(super) const DEFAULT: Material = Material {
     albedo: DVec3::ONE,
     emission: DVec3::ZERO,
+    double_sided: false,
 };
 
 /// Every material (by index) and the warnings of what was ignored: one line naming
-/// every textured slot, one naming every single-sided material.
+/// every textured slot.
 pub(super) fn materials(doc: &gltf::Document) -> (Vec<Material>, Vec<String>) {
     let mut textured = Vec::new();
-    let mut single = Vec::new();
     let out = doc
         .materials()
         .map(|m| {
@@ -47,14 +51,12 @@ pub(super) fn materials(doc: &gltf::Document) -> (Vec<Material>, Vec<String>) {
             for (slot, _) in slots.iter().filter(|s| s.1) {
                 textured.push(format!("materials[{i}].{slot}"));
             }
-            if !m.double_sided() {
-                single.push(format!("materials[{i}]"));
-            }
             let [r, g, b, _] = pbr.base_color_factor().map(f64::from);
             let strength = f64::from(m.emissive_strength().unwrap_or(1.0));
             Material {
                 albedo: DVec3::new(r, g, b).clamp(DVec3::ZERO, DVec3::ONE),
                 emission: DVec3::from_array(m.emissive_factor().map(f64::from)) * strength,
+                double_sided: m.double_sided(),
             }
         })
         .collect();
@@ -63,12 +65,6 @@ pub(super) fn materials(doc: &gltf::Document) -> (Vec<Material>, Vec<String>) {
         warnings.push(format!(
             "textures are ignored (Shutter uses the factors only): {}",
             textured.join(", ")
-        ));
-    }
-    if !single.is_empty() {
-        warnings.push(format!(
-            "single-sided materials are rendered double-sided (Shutter shades and emits from both sides of every triangle): {}",
-            single.join(", ")
         ));
     }
     (out, warnings)

@@ -45,8 +45,8 @@ pub struct GltfShot {
     /// The earliest key time of any animation (0 without animations): where a static
     /// camera's one key sits.
     pub start_time: f64,
-    /// What was read but ignored or changed (textures, other lights, single-sided
-    /// materials, skins), one line each, for the caller to print.
+    /// What was read but ignored or changed (textures, other lights, skins), one line
+    /// each, for the caller to print.
     pub warnings: Vec<String>,
 }
 
@@ -130,6 +130,7 @@ pub fn read_gltf(file: &Path, camera_node: Option<&str>) -> Result<GltfShot, Glt
                 motion: motion.clone(),
                 albedo: m.albedo,
                 emission: m.emission,
+                double_sided: m.double_sided,
             });
         }
     }

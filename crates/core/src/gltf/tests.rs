@@ -100,22 +100,40 @@ fn materials_and_their_warnings() {
     let m = &shot.meshes[0];
     assert_eq!(m.albedo, DVec3::new(0.25, 0.5, 0.75));
     assert_eq!(m.emission, DVec3::new(4.0, 2.0, 0.0));
-    assert_eq!(shot.warnings.len(), 2, "{:?}", shot.warnings);
+    // `doubleSided` absent: false (glTF 2.0 §3.9.5), read without a warning.
+    assert!(!m.double_sided);
+    assert_eq!(shot.warnings.len(), 1, "{:?}", shot.warnings);
     assert!(
         shot.warnings[0].contains("materials[0].baseColorTexture"),
         "{:?}",
         shot.warnings
     );
-    assert!(shot.warnings[1].contains("double-sided") && shot.warnings[1].contains("materials[0]"));
-    // No material: glTF's default, white.
+    // No material: glTF's default, white and single-sided (§3.9.6: every default).
     let mut w = GltfWriter::new();
     let members = simple(&mut w, "", "", "");
     let shot = read_gltf(&write(&d, "d.glb", &w.glb(&members)), None).unwrap();
     assert_eq!(
-        (shot.meshes[0].albedo, shot.meshes[0].emission),
-        (DVec3::ONE, DVec3::ZERO)
+        (
+            shot.meshes[0].albedo,
+            shot.meshes[0].emission,
+            shot.meshes[0].double_sided
+        ),
+        (DVec3::ONE, DVec3::ZERO, false)
     );
     assert!(shot.warnings.is_empty(), "{:?}", shot.warnings);
+    // `doubleSided` given either way is taken as written.
+    for sided in [true, false] {
+        let mut w = GltfWriter::new();
+        let members = simple(
+            &mut w,
+            "",
+            ", \"material\": 0",
+            &format!(", \"materials\": [{{\"doubleSided\": {sided}}}]"),
+        );
+        let shot = read_gltf(&write(&d, "s.glb", &w.glb(&members)), None).unwrap();
+        assert_eq!(shot.meshes[0].double_sided, sided);
+        assert!(shot.warnings.is_empty(), "{:?}", shot.warnings);
+    }
 }
 
 #[test]

@@ -161,8 +161,8 @@ fn mesh_path(
 }
 
 /// `mesh[index]`: a non-empty OBJ path (resolved against `dir`), albedo in [0, 1]
-/// (0.8 when absent), emission (0 when absent) and the transform: fixed, or keys (not
-/// both; a `scheme` needs keys).
+/// (0.8 when absent), emission (0 when absent), `double_sided` (true when absent) and
+/// the transform: fixed, or keys (not both; a `scheme` needs keys).
 pub(super) fn mesh(index: usize, raw: &Spanned<RawMesh>, dir: &Path) -> Result<MeshDesc, Located> {
     let m = raw.get_ref();
     let field = |f: &str| format!("mesh[{index}].{f}");
@@ -224,6 +224,7 @@ pub(super) fn mesh(index: usize, raw: &Spanned<RawMesh>, dir: &Path) -> Result<M
         motion,
         albedo,
         emission,
+        double_sided: m.double_sided.unwrap_or(true),
     })
 }
 
@@ -260,6 +261,18 @@ mod tests {
         assert_eq!(one.world_from_object.w_axis.x, 3.0);
         let default = parse(&format!("{KEY0}[[mesh.keys]]\ntime = 1.0\nscale = 2.0\n")).unwrap();
         assert_eq!(default.motion.unwrap().scheme(), crate::Scheme::TrsSlerp);
+    }
+
+    /// `double_sided`: true when absent, as written otherwise; not a boolean is refused
+    /// on its line.
+    #[test]
+    fn double_sided_defaults_to_true() {
+        assert!(parse("").unwrap().double_sided);
+        assert!(!parse("double_sided = false\n").unwrap().double_sided);
+        assert!(parse("double_sided = true\n").unwrap().double_sided);
+        let (line, msg) = parse("albedo = [0.5, 0.5, 0.5]\ndouble_sided = 0\n").unwrap_err();
+        assert_eq!(line, HEAD.lines().count() + 2, "{msg}");
+        assert!(msg.contains("bool"), "{msg}");
     }
 
     /// Bad keys are located at the key (line numbers count from the file's first line).

@@ -96,6 +96,7 @@ pub(super) struct RawMesh {
     pub(super) path: Spanned<String>,
     pub(super) albedo: Option<Spanned<Vec<f64>>>,
     pub(super) emission: Option<Spanned<Vec<f64>>>,
+    pub(super) double_sided: Option<bool>,
     pub(super) scale: Option<Spanned<RawScale>>,
     pub(super) rotate: Option<Spanned<RawRotate>>,
     pub(super) translate: Option<Spanned<Vec<f64>>>,

@@ -7,8 +7,9 @@ use naga::{Expression, Literal, Module};
 use super::bindings::GROUPS;
 use super::pipelines::{Profile, SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y};
 use crate::layout::{
-    CameraLookup, LightSet, RenderMode, WarpCode, LIGHT_HIT_BIT, MAX_WORKGROUP_INVOCATIONS, MISS,
-    NO_HIT_DISTANCE, STACK_SIZE, TLAS_INNER, TLAS_STATIC, TRIANGLE_CHUNK, TRIANGLE_CHUNK_BITS,
+    CameraLookup, LightSet, RenderMode, WarpCode, LIGHT_HIT_BIT, MATERIAL_INDEX_MASK,
+    MAX_WORKGROUP_INVOCATIONS, MISS, NO_HIT_DISTANCE, SINGLE_SIDED_BIT, STACK_SIZE, TLAS_INNER,
+    TLAS_STATIC, TRIANGLE_CHUNK, TRIANGLE_CHUNK_BITS,
 };
 use crate::sampling::{DIM_LIGHT, DIM_PIXEL, DIM_TIME, R1_ALPHA, R2_ALPHA_X, R2_ALPHA_Y};
 
@@ -53,7 +54,7 @@ fn override_default(m: &Module, name: &str) -> Literal {
 #[test]
 fn shared_constants_have_one_value() {
     let m = module();
-    let u32s: [(&str, u32); 29] = [
+    let u32s: [(&str, u32); 31] = [
         ("TRIANGLE_CHUNK_BITS", TRIANGLE_CHUNK_BITS),
         ("TRIANGLE_CHUNK", TRIANGLE_CHUNK),
         ("PROFILE_NO_SHADOW_TRACE", Profile::NoShadowTrace as u32),
@@ -62,6 +63,8 @@ fn shared_constants_have_one_value() {
         ("TLAS_INNER", TLAS_INNER),
         ("TLAS_STATIC", TLAS_STATIC),
         ("LIGHT_HIT_BIT", LIGHT_HIT_BIT),
+        ("SINGLE_SIDED_BIT", SINGLE_SIDED_BIT),
+        ("MATERIAL_INDEX_MASK", MATERIAL_INDEX_MASK),
         ("STACK_SIZE", STACK_SIZE),
         ("MAX_WORKGROUP_INVOCATIONS", MAX_WORKGROUP_INVOCATIONS),
         ("MODE_SHADE", RenderMode::Shade as u32),
@@ -108,6 +111,7 @@ fn override_defaults_are_the_host_values() {
         ("CAMERA_LOOKUP", CameraLookup::default() as u32),
         ("SCENE_LIGHTS", LightSet::ALL.bits()),
         ("SCENE_INSTANCES", 1),
+        ("SCENE_SINGLE_SIDED", 1),
         ("PROFILE", Profile::Full as u32),
         ("PRIVATE_STACK", 0),
         ("SPLIT_TRIANGLES", 0),
@@ -134,6 +138,7 @@ fn override_defaults_are_the_host_values() {
             "RENDER_MODE",
             "SCENE_INSTANCES",
             "SCENE_LIGHTS",
+            "SCENE_SINGLE_SIDED",
             "SPLIT_TRIANGLES",
             "TRACE_WORKGROUP",
             "WORKGROUP_X",

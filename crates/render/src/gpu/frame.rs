@@ -103,6 +103,7 @@ impl GpuRenderer {
                 sun: scene.sun.is_some(),
             },
             instances: scene.has_moving_meshes(),
+            single_sided: scene.has_single_sided(),
             profile: options.profile,
             private_stack: options.private_stack,
             split_triangles: prepared.split_triangles,

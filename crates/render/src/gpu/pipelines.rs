@@ -38,6 +38,9 @@ pub struct PipelineKey {
     /// `SCENE_INSTANCES`: the scene has moving meshes (false: the kernel traverses the
     /// static tree only, as before instances existed).
     pub instances: bool,
+    /// `SCENE_SINGLE_SIDED`: some triangle is single-sided (false: the kernel has no
+    /// facing test, as before single-sided materials existed).
+    pub single_sided: bool,
     /// `PROFILE`: parts of the kernel switched off for the benchmark's breakdown
     /// ([`Profile::Full`] in every render).
     pub profile: Profile,
@@ -70,6 +73,7 @@ impl PipelineKey {
         lights: LightSet::ALL,
         // The general kernel: a static scene's placeholder instance has an empty box.
         instances: true,
+        single_sided: true,
         profile: Profile::Full,
         private_stack: false,
         // The ray-list kernel reads every binding, whatever the scene's size.
@@ -101,6 +105,7 @@ fn create_pipeline(
         ("CAMERA_LOOKUP", f64::from(key.lookup as u32)),
         ("SCENE_LIGHTS", f64::from(key.lights.bits())),
         ("SCENE_INSTANCES", f64::from(u32::from(key.instances))),
+        ("SCENE_SINGLE_SIDED", f64::from(u32::from(key.single_sided))),
         ("PROFILE", f64::from(key.profile as u32)),
         ("PRIVATE_STACK", f64::from(u32::from(key.private_stack))),
         ("SPLIT_TRIANGLES", f64::from(u32::from(key.split_triangles))),
