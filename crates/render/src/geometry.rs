@@ -20,7 +20,7 @@
 
 use std::time::Duration;
 
-use glam::DVec3;
+use glam::{DMat3, DVec3};
 use shutter_core::scene::{MeshDesc, SceneDesc, WindowTable};
 use shutter_core::{Aabb, PathError, TransformPath};
 
@@ -28,8 +28,8 @@ use crate::error::RenderError;
 use crate::instance::{to_f32, Blas, Instance, Window};
 use crate::layout;
 use crate::scene::{
-    default_build_params, mesh_triangles, render_triangles, tiles_the_shutter, Lighting, Material,
-    Scene,
+    default_build_params, material_word, mesh_triangles, render_triangles, tiles_the_shutter,
+    Lighting, Material, Scene,
 };
 use crate::tlas::Tlas;
 
@@ -72,6 +72,8 @@ struct ReadMeshes {
     moving: Vec<(usize, u32, Option<Triangles>)>,
     /// One material a mesh.
     materials: Vec<Material>,
+    /// Whether each mesh is single-sided (not `double_sided`).
+    single_sided: Vec<bool>,
 }
 
 impl ShotGeometry {
@@ -124,8 +126,12 @@ impl ShotGeometry {
         let (tree, build_time) = match &self.static_tree {
             Some((kept, tree)) if same_bits(kept, &render) => (tree.clone(), Duration::ZERO),
             _ => {
-                let material = &read.material;
-                let (tree, time) = Blas::build(&render, |i| material[i], default_build_params())?;
+                let (material, sided) = (&read.material, &read.single_sided);
+                let (tree, time) = Blas::build(
+                    &render,
+                    |i| material_word(material[i], sided),
+                    default_build_params(),
+                )?;
                 self.static_builds += 1;
                 self.static_tree = Some((render, tree.clone()));
                 (tree, time)
@@ -178,6 +184,7 @@ fn read_meshes(meshes: &[MeshDesc]) -> Result<ReadMeshes, RenderError> {
         input: Vec::new(),
         moving: Vec::new(),
         materials: Vec::new(),
+        single_sided: Vec::new(),
     };
     let mut input = 0u32;
     for (mi, mesh) in meshes.iter().enumerate() {
@@ -186,13 +193,18 @@ fn read_meshes(meshes: &[MeshDesc]) -> Result<ReadMeshes, RenderError> {
             albedo: mesh.albedo,
             emission: mesh.emission,
         });
+        read.single_sided.push(!mesh.double_sided);
         if is_moving(mesh) {
             read.moving.push((mi, input, Some(tris.to_vec())));
             input += tris.len() as u32;
             continue;
         }
+        // A mirror reverses the winding in world space: a single-sided triangle is
+        // stored as (v0, v2, v1) there so that its front stays in front (Scene::load).
+        let m = &mesh.world_from_object;
+        let reversed = !mesh.double_sided && DMat3::from_mat4(*m).determinant() < 0.0;
         for &[a, b, c] in tris.iter() {
-            let m = &mesh.world_from_object;
+            let (b, c) = if reversed { (c, b) } else { (b, c) };
             let w = [
                 m.transform_point3(a),
                 m.transform_point3(b),
@@ -237,18 +249,27 @@ fn shared_blas(
     store: &mut [Option<Blas>],
 ) -> Result<usize, RenderError> {
     let mesh = &desc.meshes[mi];
+    // One tree per source and sidedness (the bit is in the tree's triangles).
     let shared = desc.meshes[..mi]
         .iter()
-        .position(|m| is_moving(m) && m.source.same_data(&mesh.source))
+        .position(|m| {
+            is_moving(m) && m.source.same_data(&mesh.source) && m.double_sided == mesh.double_sided
+        })
         // An instance's material is its mesh's index.
         .and_then(|k| scene.instances.iter().find(|i| i.material == k as u32));
+    scene.single_sided |= !mesh.double_sided;
     if let Some(instance) = shared {
         return Ok(instance.blas);
     }
+    let word = if mesh.double_sided {
+        0
+    } else {
+        layout::SINGLE_SIDED_BIT
+    };
     let blas = match (&store[mi], tris.take()) {
         (Some(blas), _) => blas.clone(),
         (None, Some(tris)) => {
-            let (blas, time) = Blas::build(&to_f32(&tris), |_| 0, default_build_params())?;
+            let (blas, time) = Blas::build(&to_f32(&tris), |_| word, default_build_params())?;
             scene.build_time += time;
             store[mi] = Some(blas.clone());
             blas

@@ -69,6 +69,9 @@ pub struct Scene {
     /// The top level: the static tree (when it has triangles), then a tree over the
     /// instances' motion boxes.
     pub(crate) tlas: Tlas,
+    /// True when some triangle, static or moving, is single-sided
+    /// ([`layout::SINGLE_SIDED_BIT`]).
+    pub(crate) single_sided: bool,
     pub(crate) build_time: Duration,
 }
 
@@ -80,6 +83,15 @@ impl Scene {
     /// file, and its object table for a `desc.image` frame ([`CameraDesc::object_table`]).
     /// Input triangle indices ([`Scene::original_index`]) count every mesh's triangles in
     /// file order.
+    ///
+    /// A mesh that is not `double_sided` gets [`layout::SINGLE_SIDED_BIT`] on its
+    /// triangles, which then exist only where the ray runs against e1 × e2: its
+    /// object-space front (counter-clockwise winding, glTF 2.0 §3.7.2.1). A moving mesh's
+    /// tree is traversed in object space, where that holds as stored, whatever the sign of
+    /// det world_from_object (the ray's d·(e1 × e2) keeps its sign under M⁻¹ and the
+    /// normal's cofactor transform). A static mesh is stored in world space, where a
+    /// negative determinant reverses the winding (M·e1 × M·e2 = det M · M⁻ᵀ(e1 × e2)):
+    /// its single-sided triangles are stored as (v0, v2, v1), front kept in front.
     ///
     /// [`CameraDesc::object_table`]: shutter_core::scene::CameraDesc::object_table
     ///
@@ -113,8 +125,8 @@ impl Scene {
         ShotGeometry::new().scene_with_windows(desc, windows)
     }
 
-    /// Build a scene from world-space triangles, each with an index into `materials`,
-    /// traced relative to `origin` (normally [`CameraDesc::render_origin`], which is also
+    /// Build a scene from world-space triangles, each with an index into `materials`
+    /// (every one double-sided), traced relative to `origin` (normally [`CameraDesc::render_origin`], which is also
     /// [`crate::FrameCamera::origin`]).
     ///
     /// [`CameraDesc::render_origin`]: shutter_core::scene::CameraDesc::render_origin
@@ -151,8 +163,39 @@ impl Scene {
         origin: DVec3,
         params: BvhBuildParams,
     ) -> Result<Scene, RenderError> {
+        Scene::from_sided_triangles(
+            triangles,
+            triangle_material,
+            materials,
+            &vec![false; materials.len()],
+            lighting,
+            origin,
+            params,
+        )
+    }
+
+    /// [`Scene::from_triangles_with`] where material k is single-sided when
+    /// `single_sided[k]`: its triangles get [`layout::SINGLE_SIDED_BIT`] and exist only
+    /// where the ray runs against e1 × e2 of the triangle as given.
+    ///
+    /// # Errors
+    /// As [`Scene::from_triangles`].
+    pub(crate) fn from_sided_triangles(
+        triangles: &[[DVec3; 3]],
+        triangle_material: &[u32],
+        materials: &[Material],
+        single_sided: &[bool],
+        lighting: &Lighting,
+        origin: DVec3,
+        params: BvhBuildParams,
+    ) -> Result<Scene, RenderError> {
+        debug_assert_eq!(materials.len(), single_sided.len());
         let render = render_triangles(triangles, triangle_material, materials.len(), origin)?;
-        let (blas, build_time) = Blas::build(&render, |i| triangle_material[i], params)?;
+        let (blas, build_time) = Blas::build(
+            &render,
+            |i| material_word(triangle_material[i], single_sided),
+            params,
+        )?;
         Ok(Scene::with_static_tree(
             blas, build_time, materials, lighting, origin,
         ))
@@ -201,6 +244,9 @@ impl Scene {
             )
         });
         let tlas = Tlas::build(&[], !gpu_triangles.is_empty());
+        let single_sided = gpu_triangles
+            .iter()
+            .any(|t| t.material & layout::SINGLE_SIDED_BIT != 0);
         Scene {
             origin,
             bvh,
@@ -213,6 +259,7 @@ impl Scene {
             blases: Vec::new(),
             instances: Vec::new(),
             tlas,
+            single_sided,
             build_time,
         }
     }
@@ -236,6 +283,12 @@ impl Scene {
     /// True when some mesh moves during the shutter.
     pub fn has_moving_meshes(&self) -> bool {
         !self.instances.is_empty()
+    }
+
+    /// True when some triangle is single-sided (its mesh is not `double_sided`): the
+    /// GPU kernel keeps its facing test only then (`SCENE_SINGLE_SIDED`).
+    pub fn has_single_sided(&self) -> bool {
+        self.single_sided
     }
 
     /// The instance owning global slot `slot` (≥ the static triangles' count).
@@ -272,6 +325,16 @@ impl Scene {
     /// A world point in render space (f64 subtraction, then f32).
     pub fn to_render_space(&self, p: DVec3) -> glam::Vec3 {
         (p - self.origin).as_vec3()
+    }
+}
+
+/// The `Triangle::material` word of a triangle of material `k`: `k`, with
+/// [`layout::SINGLE_SIDED_BIT`] when `single_sided[k]`.
+pub(crate) fn material_word(k: u32, single_sided: &[bool]) -> u32 {
+    if single_sided[k as usize] {
+        k | layout::SINGLE_SIDED_BIT
+    } else {
+        k
     }
 }
 
