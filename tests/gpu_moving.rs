@@ -7,8 +7,8 @@ mod moving_common;
 
 use gpu_common::{assert_images_close, gpu, render_cpu, render_gpu, same_primitive_fraction};
 use moving_common::{
-    boundary_pixel, card_grid, check_ray_list, oracle, oracle_with, ray_list, scene, tracking_shot,
-    TwoWindows, JUMPING_TEAPOT, KEYED_JUMP, STILL, THREE_MOVERS,
+    boundary_pixel, card_grid, check_ray_list, keyed_jump, oracle, oracle_with, ray_list, scene,
+    tracking_shot, TwoWindows, JUMPING_TEAPOT, STILL, THREE_MOVERS,
 };
 use shutter_core::Lookup;
 use shutter_render::{FrameCamera, Scene};
@@ -324,12 +324,12 @@ fn gpu_tracking_shot_keeps_its_object_sharp() {
     assert!(blurred > 20.0 * tracked.max(1e-4), "{blurred}");
 }
 
-/// [`moving_cpu`'s keyed jump](KEYED_JUMP) on the GPU: the scene file's two keys at one
+/// [`moving_cpu`'s keyed jump](keyed_jump) on the GPU: the scene file's two keys at one
 /// time make two windows with the scene's own tables, and every sample-0 hit is the
 /// brute-force oracle's at the ray's time.
 #[test]
 fn gpu_keyed_jump_renders_each_window_against_the_oracle() {
-    let desc = scene(KEYED_JUMP);
+    let desc = scene(&keyed_jump());
     let s = &desc.image;
     let scene = Scene::load(&desc).unwrap();
     assert_eq!(scene.instance_count(), 2);

@@ -5,8 +5,8 @@
 mod moving_common;
 
 use moving_common::{
-    boundary_pixel, card_grid, check_ray_list, oracle, oracle_with, ray_list, scene, tracking_shot,
-    TwoWindows, JUMPING_TEAPOT, KEYED_JUMP, STILL, THREE_MOVERS,
+    boundary_pixel, card_grid, check_ray_list, keyed_jump, oracle, oracle_with, ray_list, scene,
+    tracking_shot, TwoWindows, JUMPING_TEAPOT, STILL, THREE_MOVERS,
 };
 use shutter_core::Lookup;
 use shutter_render::trace_rays_cpu;
@@ -159,7 +159,7 @@ fn windows_that_do_not_tile_the_shutter_are_refused() {
 /// the teapot placed by its exact f64 path at each ray's time.
 #[test]
 fn a_keyed_jump_renders_each_window_against_the_oracle() {
-    let desc = scene(KEYED_JUMP);
+    let desc = scene(&keyed_jump());
     let s = &desc.image;
     let scene = Scene::load(&desc).unwrap();
     assert_eq!((scene.instance_count(), scene.blas_count()), (2, 1));

@@ -572,47 +572,18 @@ pub fn boundary_pixel(desc: &SceneDesc) -> (u32, f32) {
 /// t = 0.5 (the scene format's jump rule), so it slides left over [0, ½), then appears
 /// far to the right, turned, and slides on over [½, 1]; the tables are the scene's own
 /// (`auto`, one per window through `CameraDesc::object_tables`).
-pub const KEYED_JUMP: &str = r#"
-[image]
-width = 96
-height = 64
-spp = 1
-[camera]
-shutter = [0.0, 1.0]
-[[camera.keys]]
-time = 0.0
-eye = [0.0, 0.5, 7.0]
-look = [0.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-fov = 45.0
-[[mesh]]
-path = "MESHES/teapot.obj"
-scheme = "trs-slerp"
-[[mesh.keys]]
-time = 0.0
-scale = [0.15, 0.15, 0.15]
-translate = [-2.2, 0.2, 0.0]
-[[mesh.keys]]
-time = 0.5
-scale = [0.15, 0.15, 0.15]
-translate = [-1.4, 0.4, 0.0]
-[[mesh.keys]]
-time = 0.5
-scale = [0.15, 0.15, 0.15]
-rotate = { axis = [0.0, 1.0, 0.0], degrees = 60.0 }
-translate = [1.5, -0.3, 0.5]
-[[mesh.keys]]
-time = 1.0
-scale = [0.15, 0.15, 0.15]
-rotate = { axis = [0.0, 1.0, 0.0], degrees = 30.0 }
-translate = [2.2, 0.0, 0.5]
-[[mesh]]
-path = "MESHES/floor.obj"
-scale = [6.0, 1.0, 6.0]
-translate = [0.0, -1.5, 0.0]
-[sun]
-direction = [0.3, 1.0, 0.8]
-irradiance = [2.0, 2.0, 2.0]
-[sky]
-radiance = [0.3, 0.4, 0.5]
-"#;
+pub fn keyed_jump() -> String {
+    let keys = |time: f64, degrees: f64, [x, y, z]: [f64; 3]| {
+        format!("[[mesh.keys]]\ntime = {time:?}\nscale = [0.15, 0.15, 0.15]\nrotate = {{ axis = [0.0, 1.0, 0.0], degrees = {degrees:?} }}\ntranslate = [{x:?}, {y:?}, {z:?}]\n")
+    };
+    let jumping = [
+        keys(0.0, 0.0, [-2.2, 0.2, 0.0]),
+        keys(0.5, 0.0, [-1.4, 0.4, 0.0]),
+        keys(0.5, 60.0, [1.5, -0.3, 0.5]),
+        keys(1.0, 30.0, [2.2, 0.0, 0.5]),
+    ]
+    .concat();
+    let own = "[[mesh.keys]]\ntime = 0.0\nscale = [0.15, 0.15, 0.15]\n[[mesh.keys]]\ntime = 1.0\nscale = [0.15, 0.15, 0.15]\ntranslate = [1.0, 0.0, 0.0]\n";
+    assert!(JUMPING_TEAPOT.contains(own));
+    JUMPING_TEAPOT.replace(own, &format!("scheme = \"trs-slerp\"\n{jumping}"))
+}
