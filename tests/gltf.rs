@@ -25,10 +25,17 @@ const YFOV: f32 = 0.6;
 /// quad moving +0.5 in x from t = 0 to T1, a camera moving from (0.5, 0.5, 4) to
 /// (1, 0.5, 4) over the same keys, and a directional light along −Z (the sun at +Z).
 fn shot_glb() -> Vec<u8> {
+    shot_glb_with([0.0, T1], "LINEAR")
+}
+
+/// [`shot_glb`] with the emissive quad's translation keyed at `object_times` by a
+/// sampler of `interpolation` (the camera's keys as there).
+fn shot_glb_with(object_times: [f32; 2], interpolation: &str) -> Vec<u8> {
     let mut w = GltfWriter::new();
     let pos = w.floats(&QUAD, "VEC3", 3);
     let idx = w.indices(&QUAD_INDICES);
     let t = w.floats(&[0.0, T1], "SCALAR", 1);
+    let t_obj = w.floats(&object_times, "SCALAR", 1);
     let obj = w.floats(&[0.0, 0.0, 0.0, 0.5, 0.0, 0.0], "VEC3", 3);
     let cam = w.floats(&[0.5, 0.5, 4.0, 1.0, 0.5, 4.0], "VEC3", 3);
     let members = format!(
@@ -42,7 +49,7 @@ fn shot_glb() -> Vec<u8> {
          \"materials\": [{{\"pbrMetallicRoughness\": {{\"baseColorFactor\": [0.5, 0.5, 0.5, 1.0]}}, \"doubleSided\": true}}, \
            {{\"pbrMetallicRoughness\": {{\"baseColorFactor\": [0.25, 0.25, 0.25, 1.0]}}, \"emissiveFactor\": [1.0, 0.75, 0.5], \"doubleSided\": true}}], \
          \"cameras\": [{{\"type\": \"perspective\", \"perspective\": {{\"yfov\": {YFOV:?}, \"aspectRatio\": 1.5, \"znear\": 0.1}}}}], \
-         \"animations\": [{{\"samplers\": [{{\"input\": {t}, \"output\": {obj}}}, {{\"input\": {t}, \"output\": {cam}}}], \
+         \"animations\": [{{\"samplers\": [{{\"input\": {t_obj}, \"output\": {obj}, \"interpolation\": \"{interpolation}\"}}, {{\"input\": {t}, \"output\": {cam}}}], \
            \"channels\": [{{\"sampler\": 0, \"target\": {{\"node\": 1, \"path\": \"translation\"}}}}, {{\"sampler\": 1, \"target\": {{\"node\": 2, \"path\": \"translation\"}}}}]}}]"
     );
     w.glb(&members)
@@ -134,6 +141,49 @@ fn a_gltf_shot_renders_bit_for_bit_as_its_scene_file() {
     let a = render(&toml, &d.join("moving.exr"), true);
     let b = render(&still_toml, &d.join("still.exr"), true);
     assert!(a != b, "the moving object leaves no trace");
+}
+
+/// A `STEP` sampler through the binary: the quad keyed at t = −1 and t = 0 holds its first
+/// value until 0, the middle of frame 0's shutter [−1/96, 1/96], and jumps there. It
+/// renders bit for bit as the scene file whose mesh keys jump at 0 (two keys at one
+/// time), on the CPU reference and on lavapipe, and unlike the same file without the
+/// jump.
+#[test]
+fn a_step_sampler_renders_bit_for_bit_as_a_keyed_jump() {
+    let d = dir("step");
+    let (_, _) = write_pair(&d);
+    let glb = d.join("step.glb");
+    std::fs::write(&glb, shot_glb_with([-1.0, 0.0], "STEP")).unwrap();
+    let keys = |ks: &[(f64, f64)]| -> String {
+        ks.iter()
+            .map(|&(time, dx)| {
+                format!(
+                    "[[mesh.keys]]\ntime = {time:?}\nobject_to_world = {}\n",
+                    translation_rows([dx, 0.0, 0.0])
+                )
+            })
+            .collect()
+    };
+    let linear = equivalent_toml(f64::from(T1), 0.5);
+    let own = keys(&[(0.0, 0.0), (f64::from(T1), 0.5)]);
+    assert!(linear.contains(&own));
+    let jump = linear.replace(&own, &keys(&[(-1.0, 0.0), (0.0, 0.0), (0.0, 0.5)]));
+    let toml = d.join("jump.toml");
+    std::fs::write(&toml, jump).unwrap();
+    for cpu in [true, false] {
+        let a = render(&glb, &d.join(format!("step-{cpu}.exr")), cpu);
+        let b = render(&toml, &d.join(format!("jump-{cpu}.exr")), cpu);
+        assert!(
+            a == b,
+            "cpu = {cpu}: the STEP shot and its keyed jump differ"
+        );
+    }
+    let held = linear.replace(&own, &keys(&[(-1.0, 0.0), (0.0, 0.0)]));
+    let held_toml = d.join("held.toml");
+    std::fs::write(&held_toml, held).unwrap();
+    let a = render(&toml, &d.join("jump.exr"), true);
+    let b = render(&held_toml, &d.join("held.exr"), true);
+    assert!(a != b, "the jump leaves no trace");
 }
 
 /// Bad glTF through the binary: exit 2, a message naming the file and the object, and
