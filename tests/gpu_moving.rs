@@ -7,8 +7,8 @@ mod moving_common;
 
 use gpu_common::{assert_images_close, gpu, render_cpu, render_gpu, same_primitive_fraction};
 use moving_common::{
-    boundary_pixel, card_grid, check_ray_list, keyed_jump, oracle, oracle_with, ray_list, scene,
-    tracking_shot, TwoWindows, JUMPING_TEAPOT, STILL, THREE_MOVERS,
+    boundary_pixel, card_grid, check_ray_list, keyed_jump, oracle, oracle_with, ray_list, rig_shot,
+    scene, tracking_shot, TwoWindows, JUMPING_TEAPOT, STILL, THREE_MOVERS,
 };
 use shutter_core::Lookup;
 use shutter_render::{FrameCamera, Scene};
@@ -336,4 +336,16 @@ fn gpu_keyed_jump_renders_each_window_against_the_oracle() {
     let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
     let image = render_gpu(&scene, &camera, s);
     oracle(&desc, &scene, &camera, &image, 992).check("GPU");
+}
+
+/// [`rig_shot`] on the GPU: an animated parent over a CUBICSPLINE child, every sample-0
+/// hit the brute-force oracle's at the ray's time.
+#[test]
+fn gpu_gltf_rig_renders_against_the_oracle() {
+    let desc = rig_shot("gpu");
+    let s = &desc.image;
+    let scene = Scene::load(&desc).unwrap();
+    let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
+    let image = render_gpu(&scene, &camera, s);
+    oracle(&desc, &scene, &camera, &image, 32).check("GPU");
 }

@@ -5,8 +5,8 @@
 mod moving_common;
 
 use moving_common::{
-    boundary_pixel, card_grid, check_ray_list, keyed_jump, oracle, oracle_with, ray_list, scene,
-    tracking_shot, TwoWindows, JUMPING_TEAPOT, STILL, THREE_MOVERS,
+    boundary_pixel, card_grid, check_ray_list, keyed_jump, oracle, oracle_with, ray_list, rig_shot,
+    scene, tracking_shot, TwoWindows, JUMPING_TEAPOT, STILL, THREE_MOVERS,
 };
 use shutter_core::Lookup;
 use shutter_render::trace_rays_cpu;
@@ -168,4 +168,18 @@ fn a_keyed_jump_renders_each_window_against_the_oracle() {
     let image = render_cpu(&job, &mut |_, _| {});
     let verdict = oracle(&desc, &scene, &camera, &image, 992);
     verdict.check("CPU");
+}
+
+/// A glTF rig (an animated parent over a CUBICSPLINE child, [`rig_shot`]) on the CPU
+/// reference: every sample-0 hit is the brute-force oracle's with the card placed by the
+/// exact product of its levels at the ray's time.
+#[test]
+fn a_gltf_rig_renders_against_the_oracle() {
+    let desc = rig_shot("cpu");
+    let s = &desc.image;
+    let scene = Scene::load(&desc).unwrap();
+    let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
+    let job = RenderJob::new(&scene, &camera, s).unwrap();
+    let image = render_cpu(&job, &mut |_, _| {});
+    oracle(&desc, &scene, &camera, &image, 32).check("CPU");
 }

@@ -587,3 +587,71 @@ pub fn keyed_jump() -> String {
     assert!(JUMPING_TEAPOT.contains(own));
     JUMPING_TEAPOT.replace(own, &format!("scheme = \"trs-slerp\"\n{jumping}"))
 }
+
+/// A glTF rig (written here with `GltfWriter`) brought in by a scene file with the
+/// shutter [0, ½]: a parent node translating LINEAR from x = −1.2 to 1.2 over [0, ½], its
+/// child turning about z by a CUBICSPLINE rotation (identity to 90°, the file's own
+/// tangents) and carrying a 4×4 grid of quads (32 triangles, the child's mesh, first in
+/// the scene's meshes), over a static background grid at z = −2; a still camera at
+/// (0, 0, 4), 96×64. Neither the composition nor the cubic is a keyed scheme path: the
+/// mesh's path is the exact product root → node ([`shutter_core::animated`]).
+pub fn rig_shot(name: &str) -> SceneDesc {
+    use shutter_core::gltf::fixture::GltfWriter;
+    let grid = |n: usize, size: f32, z: f32| {
+        let mut pos = Vec::new();
+        let mut idx = Vec::new();
+        for j in 0..=n {
+            for i in 0..=n {
+                let s = size / n as f32;
+                pos.extend([i as f32 * s - size / 2.0, j as f32 * s - size / 2.0, z]);
+            }
+        }
+        let at = |i: usize, j: usize| (j * (n + 1) + i) as u32;
+        for j in 0..n {
+            for i in 0..n {
+                idx.extend([at(i, j), at(i + 1, j), at(i + 1, j + 1)]);
+                idx.extend([at(i, j), at(i + 1, j + 1), at(i, j + 1)]);
+            }
+        }
+        (pos, idx)
+    };
+    let mut w = GltfWriter::new();
+    let (pos, idx) = grid(4, 1.2, 0.0);
+    let (pos, idx) = (w.floats(&pos, "VEC3", 3), w.indices(&idx));
+    let (bpos, bidx) = grid(6, 8.0, -2.0);
+    let (bpos, bidx) = (w.floats(&bpos, "VEC3", 3), w.indices(&bidx));
+    let t = w.floats(&[0.0, 0.5], "SCALAR", 1);
+    let rig = w.floats(&[-1.2, 0.0, 0.0, 1.2, 0.0, 0.0], "VEC3", 3);
+    let h = std::f32::consts::FRAC_1_SQRT_2;
+    // in-tangent, value, out-tangent per key (glTF 2.0 Appendix C).
+    let turn = w.floats(
+        &[
+            0.0, 0.0, 0.0, 0.0, /**/ 0.0, 0.0, 0.0, 1.0, /**/ 0.0, 0.0, 3.0,
+            -0.5, //
+            0.0, 0.0, 0.5, 0.0, /**/ 0.0, 0.0, h, h, /**/ 0.0, 0.0, 0.0, 0.0,
+        ],
+        "VEC4",
+        4,
+    );
+    let members = format!(
+        "\"scenes\": [{{\"nodes\": [0, 2, 3]}}], \
+         \"nodes\": [{{\"name\": \"Rig\", \"children\": [1]}}, {{\"name\": \"Card\", \"mesh\": 0, \"translation\": [0.3, 0.0, 0.0]}}, \
+           {{\"mesh\": 1}}, {{\"name\": \"Cam\", \"camera\": 0, \"translation\": [0.0, 0.0, 4.0]}}], \
+         \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}, \"indices\": {idx}, \"material\": 0}}]}}, \
+           {{\"primitives\": [{{\"attributes\": {{\"POSITION\": {bpos}}}, \"indices\": {bidx}, \"material\": 0}}]}}], \
+         \"materials\": [{{\"doubleSided\": true}}], \
+         \"cameras\": [{{\"type\": \"perspective\", \"perspective\": {{\"yfov\": 0.9, \"aspectRatio\": 1.5, \"znear\": 0.1}}}}], \
+         \"animations\": [{{\"samplers\": [{{\"input\": {t}, \"output\": {rig}}}, {{\"input\": {t}, \"output\": {turn}, \"interpolation\": \"CUBICSPLINE\"}}], \
+           \"channels\": [{{\"sampler\": 0, \"target\": {{\"node\": 0, \"path\": \"translation\"}}}}, {{\"sampler\": 1, \"target\": {{\"node\": 1, \"path\": \"rotation\"}}}}]}}]"
+    );
+    let dir = std::env::temp_dir().join(format!("shutter-rig-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("rig.glb"), w.glb(&members)).unwrap();
+    let text = "[gltf]\npath = \"rig.glb\"\ncamera = \"Cam\"\n[image]\nwidth = 96\nheight = 64\nspp = 1\n[camera]\nshutter = [0.0, 0.5]\n";
+    let desc = parse_scene(text, &dir.join("rig.toml")).unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        desc.meshes[0].motion.is_some() && desc.meshes[1].motion.is_none(),
+        "the card moves and comes first"
+    );
+    desc
+}
