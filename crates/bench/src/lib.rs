@@ -31,6 +31,7 @@ mod config;
 mod cpu_time;
 mod fit;
 mod gpu;
+mod lookup_rounds;
 mod mesh;
 mod metric;
 mod objects;
@@ -54,7 +55,7 @@ use anyhow::{Context, Result};
 pub use config::Config;
 pub use gpu::GpuBench;
 pub use results::{GpuResults, Results, Section, CONTENDED};
-pub use throughput::{breakdowns as lit_kernel_breakdowns, ThroughputConfig};
+pub use throughput::{breakdowns as lit_kernel_breakdowns, lookup_costs, ThroughputConfig};
 
 /// What one run of the benchmark does (the flags of `shutter bench`).
 #[derive(Clone, Debug)]

@@ -79,9 +79,73 @@ impl Quartiles {
     }
 }
 
+/// A distribution-free confidence interval for the median of the population a sample
+/// came from: the order statistics x(j) ≤ median ≤ x(n − j + 1), which hold with
+/// probability 1 − 2·P(B ≤ j − 1) for B ~ Binomial(n, ½) (the sign test; Conover,
+/// *Practical Nonparametric Statistics*, 3rd ed., §3.2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MedianInterval {
+    /// x(j).
+    pub lo: f64,
+    /// x(n − j + 1).
+    pub hi: f64,
+    /// The probability that the interval holds the median.
+    pub coverage: f64,
+}
+
+impl MedianInterval {
+    /// The narrowest such interval whose coverage is at least `confidence` (0.95), or
+    /// the sample's range (with its lower coverage) where the sample is too small for
+    /// that; `None` for an empty sample.
+    pub fn of(v: &[f64], confidence: f64) -> Option<MedianInterval> {
+        let mut s = v.to_vec();
+        s.sort_by(f64::total_cmp);
+        let n = s.len();
+        if n == 0 {
+            return None;
+        }
+        // P(B ≤ k) for k = 0, 1, …, accumulated from C(n, k) / 2^n.
+        let mut term = 0.5f64.powi(n as i32);
+        let mut cdf = term;
+        let mut j = 1;
+        while j < n.div_ceil(2) && 1.0 - 2.0 * cdf >= confidence {
+            // cdf = P(B ≤ j − 1) holds the coverage of rank j; try rank j + 1.
+            term *= (n - (j - 1)) as f64 / j as f64;
+            if 1.0 - 2.0 * (cdf + term) < confidence {
+                break;
+            }
+            cdf += term;
+            j += 1;
+        }
+        Some(MedianInterval {
+            lo: s[j - 1],
+            hi: s[n - j],
+            coverage: 1.0 - 2.0 * cdf,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn median_interval_matches_the_sign_test_table() {
+        // n = 15: x(4)…x(12), coverage 1 − 2·576/32768 (Conover's table A3: 96.5%).
+        let v: Vec<f64> = (1..=15).rev().map(f64::from).collect();
+        let m = MedianInterval::of(&v, 0.95).unwrap();
+        assert_eq!((m.lo, m.hi), (4.0, 12.0));
+        assert!((m.coverage - (1.0 - 2.0 * 576.0 / 32768.0)).abs() < 1e-12);
+        // n = 25: x(8)…x(18), P(B ≤ 7) = 726206 / 2^25.
+        let v: Vec<f64> = (1..=25).map(f64::from).collect();
+        let m = MedianInterval::of(&v, 0.95).unwrap();
+        assert_eq!((m.lo, m.hi), (8.0, 18.0));
+        assert!((m.coverage - (1.0 - 2.0 * 726206.0 / 33554432.0)).abs() < 1e-12);
+        // n = 3: too few for 95%; the range, which holds the median with 1 − 2/8.
+        let m = MedianInterval::of(&[3.0, 1.0, 2.0], 0.95).unwrap();
+        assert_eq!((m.lo, m.hi, m.coverage), (1.0, 3.0, 0.75));
+        assert!(MedianInterval::of(&[], 0.95).is_none());
+    }
 
     #[test]
     fn stat_and_quartiles_of_a_known_sample() {

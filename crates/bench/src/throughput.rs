@@ -59,7 +59,7 @@ impl ThroughputConfig {
             runs: 3,
             primary_rounds: 5,
             shade_rounds: 3,
-            lookup_rounds: 7,
+            lookup_rounds: 25,
         }
     }
 
@@ -412,8 +412,9 @@ impl Setup<'_> {
         Ok(())
     }
 
-    /// Table 4, the camera lookup: keys 1 µm apart, so every mode traces the same rays. The modes
-    /// are interleaved, round after round, and each keeps its best frame.
+    /// Table 4, the camera lookup: keys 1 µm apart, so every mode traces the same rays. The
+    /// modes are interleaved round after round (`lookup_rounds.rs`), each frame timed by
+    /// wall clock and by CPU time, and compared with the static camera of its round.
     fn lookup(&self, md: &mut String, box_scene: &Scene, dragon: &Scene) -> Result<()> {
         let (w, h) = (self.cfg.width, self.cfg.height);
         let (eye, eye1, centre) = (self.eye, self.eye + DVec3::X * 1e-6, self.centre);
@@ -424,36 +425,19 @@ impl Setup<'_> {
             ("linear (64 entries)", cam(Lookup::Linear, 64)?),
             ("exact (trs-slerp in the shader)", cam(Lookup::Exact, 1)?),
         ];
-        let rounds = self.cfg.lookup_rounds;
+        let names: Vec<&str> = modes.iter().map(|m| m.0).collect();
+        let cameras: Vec<&FrameCamera> = modes.iter().map(|m| &m.1).collect();
+        let settings = self.cfg.settings(PRIMARY_SPP);
         let box_title = format!("box scene, direct lighting, {w}×{h}×{PRIMARY_SPP} spp");
         let dragon_title = format!("dragon, primary rays only, {w}×{h}×{PRIMARY_SPP} spp");
         for (title, scene, mode) in [
             (box_title, box_scene, RenderMode::Shade),
             (dragon_title, dragon, RenderMode::Primary),
         ] {
-            let mut best = [Duration::MAX; 4];
-            for _ in 0..rounds {
-                for (i, (_, cam)) in modes.iter().enumerate() {
-                    best[i] = best[i].min(self.gpu_time(scene, cam, PRIMARY_SPP, mode, 1)?);
-                }
-            }
-            let _ = writeln!(md, "\n## Camera lookup cost ({title}; trs-slerp path, best of {rounds} interleaved rounds)\n");
-            let _ = writeln!(md, "| lookup | frame (s) | vs static | share of frame |");
-            let _ = writeln!(md, "|---|---:|---:|---:|");
-            for (i, (name, _)) in modes.iter().enumerate() {
-                let delta = best[i].as_secs_f64() - best[0].as_secs_f64();
-                if i == 0 {
-                    let _ = writeln!(md, "| {name} | {:.3} | — | — |", best[i].as_secs_f64());
-                } else {
-                    let _ = writeln!(
-                        md,
-                        "| {name} | {:.3} | {:+.3} s | {:+.1}% |",
-                        best[i].as_secs_f64(),
-                        delta,
-                        100.0 * delta / best[i].as_secs_f64()
-                    );
-                }
-            }
+            let rounds = self.cfg.lookup_rounds;
+            let frames =
+                crate::lookup_rounds::measure(self.g, scene, &cameras, &settings, mode, rounds)?;
+            crate::lookup_rounds::write(md, &title, &names, &frames);
         }
         Ok(())
     }
@@ -502,6 +486,24 @@ fn setup<'a>(g: &'a GpuBench, assets: &Path, cfg: &'a ThroughputConfig) -> Resul
         centre,
         still: look_camera(cfg, eye, eye, centre, Lookup::Nearest, 1)?,
     })
+}
+
+/// The camera lookup's cost alone (the lit box, then the dragon's primary rays): the
+/// part of the section that `examples/lookup-cost.rs` prints (issue 13, goal 5).
+///
+/// # Errors
+/// As [`run`].
+pub fn lookup_costs(
+    g: &GpuBench,
+    assets: &Path,
+    cfg: &ThroughputConfig,
+    md: &mut String,
+) -> Result<()> {
+    let _ = writeln!(md, "{}\n", g.gpu.describe());
+    let setup = setup(g, assets, cfg)?;
+    let scene = setup.dragon_scene(shutter_render::default_build_params())?;
+    let box_scene = setup.box_scene()?;
+    setup.lookup(md, &box_scene, &scene)
 }
 
 /// The lit-kernel breakdowns alone (the lit box, then the peer scene): the part of the

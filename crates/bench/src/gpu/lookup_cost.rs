@@ -29,6 +29,9 @@ pub struct LookupCost {
     /// This mode's frame over the static camera's frame of the same round, over the
     /// rounds.
     pub ratio: Quartiles,
+    /// The same by CPU time (on lavapipe the frame's work, which the machine's load does
+    /// not inflate); `None` where the platform does not say.
+    pub cpu_ratio: Option<Quartiles>,
 }
 
 impl LookupCost {
@@ -184,6 +187,7 @@ pub fn lookup_cost(
             times[modes.len()].push(g.render(scene, &prepared, &tiny_camera, &tiny, mode)?.0);
         }
         let base: Vec<f64> = times[0].iter().map(|f| f.wall_ms).collect();
+        let base_frames = times[0].clone();
         let names = modes.iter().map(|m| m.0.clone()).chain(std::iter::once(
             "1×1 frame (fixed cost of a call)".to_string(),
         ));
@@ -196,6 +200,7 @@ pub fn lookup_cost(
                 ms,
                 cpu_ms,
                 ratio: Quartiles::paired(&rounds_ms, &base),
+                cpu_ratio: crate::lookup_rounds::cpu_ratio(t, &base_frames),
                 rounds_ms,
             });
         }

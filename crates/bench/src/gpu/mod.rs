@@ -118,7 +118,7 @@ impl GpuBench {
     }
 
     /// One timed render.
-    fn render(
+    pub(crate) fn render(
         &self,
         scene: &Scene,
         prepared: &PreparedScene,

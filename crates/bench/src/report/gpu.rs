@@ -124,7 +124,9 @@ fn lookup_cost(md: &mut String, cx: &Ctx, v: &[LookupCost]) -> Result<()> {
          cleanest figure), and the median over the rounds of the mode's frame over the static frame of the same \
          round (what drifts more slowly than a round cancels, the better figure on a busy machine). This run uses \
          the **{}**{}. Share = 1 − 1 / ratio; \"ns per camera ray\" = (ratio − 1) × the static frame's time / \
-         camera rays. CPU times of the process (lavapipe's threads) are in `gpu_lookup.csv`.\n",
+         camera rays. The per-round ratio by CPU time (this process's, every thread: on lavapipe the frame's work, \
+         which other processes do not inflate) moves least with the machine's load; CPU times are in \
+         `gpu_lookup.csv`.\n",
         c.width,
         c.height,
         c.spp,
@@ -154,6 +156,9 @@ fn lookup_cost(md: &mut String, cx: &Ctx, v: &[LookupCost]) -> Result<()> {
         "ratio_to_static_q25",
         "ratio_to_static_q75",
         "rounds_ms",
+        "cpu_ratio_to_static_median",
+        "cpu_ratio_to_static_q25",
+        "cpu_ratio_to_static_q75",
     ]);
     for x in v {
         t.push(vec![
@@ -177,6 +182,9 @@ fn lookup_cost(md: &mut String, cx: &Ctx, v: &[LookupCost]) -> Result<()> {
                 .map(|m| format!("{m:.3}"))
                 .collect::<Vec<_>>()
                 .join(" "),
+            opt(x.cpu_ratio.map(|q| q.median)),
+            opt(x.cpu_ratio.map(|q| q.q25)),
+            opt(x.cpu_ratio.map(|q| q.q75)),
         ]);
     }
     t.write_csv(&dir.join("gpu_lookup.csv"))?;
@@ -187,6 +195,7 @@ fn lookup_cost(md: &mut String, cx: &Ctx, v: &[LookupCost]) -> Result<()> {
         header.push(format!("{s}: ms, fastest (median)"));
         header.push("fastest / static's".into());
         header.push("per round / static (middle half)".into());
+        header.push("per round / static by CPU time (middle half)".into());
         header.push("share".into());
         header.push("ns per camera ray".into());
     }
@@ -203,7 +212,7 @@ fn lookup_cost(md: &mut String, cx: &Ctx, v: &[LookupCost]) -> Result<()> {
             let mut row = vec![(*m).clone()];
             for s in &setups {
                 let Some(x) = v.iter().find(|x| x.setup == *s && &x.mode == *m) else {
-                    row.extend(std::iter::repeat_n("—".to_string(), 5));
+                    row.extend(std::iter::repeat_n("—".to_string(), 6));
                     continue;
                 };
                 row.push(format!("{} ({})", sig(x.ms.min), sig(x.ms.median)));
@@ -215,6 +224,9 @@ fn lookup_cost(md: &mut String, cx: &Ctx, v: &[LookupCost]) -> Result<()> {
                     .find(|y| y.setup == *s && y.mode.starts_with("static"));
                 row.push(base.map_or("—".into(), |b| sig(x.ms.min / b.ms.min)));
                 row.push(format!("{} ({}–{})", sig(q.median), sig(q.q25), sig(q.q75)));
+                row.push(x.cpu_ratio.map_or("—".into(), |q| {
+                    format!("{} ({}–{})", sig(q.median), sig(q.q25), sig(q.q75))
+                }));
                 row.push(if fixed {
                     "—".into()
                 } else {
