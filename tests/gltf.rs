@@ -388,3 +388,64 @@ fn a_size_of_another_shape_than_the_camera_is_refused() {
         assert!(out.exists());
     }
 }
+
+/// A STEP camera (x = 0, 1, 2 at 0, 1.5/24 and 3.1/24 s, the background quad behind):
+/// frames 1 and 2 (24 fps, 180°, centred) each see one pose and render, and differ; frame
+/// 3's shutter holds the cut at 3.1/24 and exits 2 naming the frame and the sampler,
+/// writing nothing.
+#[test]
+fn a_step_camera_cuts_between_frames_and_refuses_a_cut_inside_one() {
+    let d = dir("step-camera");
+    let mut w = GltfWriter::new();
+    let pos = w.floats(&QUAD, "VEC3", 3);
+    let idx = w.indices(&QUAD_INDICES);
+    let t = w.floats(&[0.0, 1.5 / 24.0, 3.1 / 24.0], "SCALAR", 1);
+    let cam = w.floats(&[0.5, 0.5, 4.0, 1.0, 0.5, 4.0, 1.5, 0.5, 4.0], "VEC3", 3);
+    let members = format!(
+        "\"scenes\": [{{\"nodes\": [0, 1]}}], \
+         \"nodes\": [{{\"mesh\": 0, \"translation\": [-1.5, -1.5, -1.0], \"scale\": [4.0, 4.0, 4.0]}}, \
+           {{\"name\": \"Cam\", \"camera\": 0, \"translation\": [0.5, 0.5, 4.0]}}], \
+         \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}, \"indices\": {idx}, \"material\": 0}}]}}], \
+         \"materials\": [{{\"emissiveFactor\": [1.0, 0.75, 0.5], \"doubleSided\": true}}], \
+         \"cameras\": [{{\"type\": \"perspective\", \"perspective\": {{\"yfov\": {YFOV:?}, \"aspectRatio\": 1.5, \"znear\": 0.1}}}}], \
+         \"animations\": [{{\"samplers\": [{{\"input\": {t}, \"output\": {cam}, \"interpolation\": \"STEP\"}}], \
+           \"channels\": [{{\"sampler\": 0, \"target\": {{\"node\": 1, \"path\": \"translation\"}}}}]}}]"
+    );
+    let f = d.join("step.glb");
+    std::fs::write(&f, w.glb(&members)).unwrap();
+    let frames = |range: &str| {
+        let (s, o) = (
+            f.display().to_string(),
+            d.join("f_#.png").display().to_string(),
+        );
+        run(&[
+            "render",
+            &s,
+            "--frames",
+            range,
+            "--size",
+            "48x32",
+            "--spp",
+            "2",
+            "--cpu",
+            "-o",
+            &o,
+            "--overwrite",
+        ])
+    };
+    let r = frames("1-2");
+    assert!(r.status.success(), "{}", stderr(&r));
+    let (a, b) = (
+        std::fs::read(d.join("f_1.png")).unwrap(),
+        std::fs::read(d.join("f_2.png")).unwrap(),
+    );
+    assert!(a != b, "the cut between frames 1 and 2 is not seen");
+    let r = frames("3");
+    let e = stderr(&r);
+    assert_eq!(r.status.code(), Some(2), "{e}");
+    assert!(
+        e.contains("frame 3") && e.contains("animations[0].samplers[0]"),
+        "{e}"
+    );
+    assert!(!d.join("f_3.png").exists(), "frame 3 was written");
+}

@@ -29,6 +29,26 @@ pub enum PathError {
         /// The first jump time inside the shutter.
         time: f64,
     },
+    /// A glTF camera's `STEP` sampler changes the camera's pose inside the shutter: one
+    /// table would blend across the cut (a cut belongs between frames).
+    #[error("{sampler} makes the camera jump at t = {time} s, inside the shutter [{open}, {close}]: a cut belongs between frames (key it outside every frame's shutter)")]
+    CameraJumpInShutter {
+        /// The sampler, e.g. `animations[0].samplers[1]`.
+        sampler: String,
+        /// The time of the jump.
+        time: f64,
+        /// Shutter open.
+        open: f64,
+        /// Shutter close.
+        close: f64,
+    },
+    /// `lookup = "exact"` on a camera whose path is a glTF node chain: the exact lookups
+    /// re-evaluate a scheme from the keys, which does not reproduce the chain.
+    #[error("{camera}: `lookup = \"exact\"` evaluates a scheme from the camera's keys, and this camera moves by STEP, CUBICSPLINE or an animated parent, which no scheme reproduces: use `linear` or `nearest` (the table samples the exact motion)")]
+    ExactChain {
+        /// The camera, e.g. `cameras[0] (node "Cam")`.
+        camera: String,
+    },
     /// A camera table of 0 entries.
     #[error("a camera table needs at least 1 entry")]
     EmptyTable,

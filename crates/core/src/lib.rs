@@ -73,7 +73,7 @@ pub use decompose::Trs;
 pub use error::PathError;
 pub use lookat::LookAt;
 pub use motion::{Aabb, MotionBounds};
-pub use path::{CameraPath, CameraSample, Key, Pose};
+pub use path::{CameraChain, CameraPath, CameraSample, Key, Pose};
 pub use pixel_error::ErrorBound;
 pub use sampled::TimeSampled;
 pub use scheme::Scheme;

@@ -124,8 +124,12 @@ impl MotionBounds {
     }
 
     /// A box holding `object` placed by the exact path at every time of [open, close],
-    /// for `matrix-lerp`, `lookat-lerp` and `trs-slerp`; `None` for the other schemes.
+    /// for `matrix-lerp`, `lookat-lerp` and `trs-slerp`; `None` for the other schemes and
+    /// for a path with an exact motion ([`CameraPath::chain`]).
     pub fn exact(path: &CameraPath, open: f64, close: f64, object: &Aabb) -> Option<Aabb> {
+        if path.chain().is_some() {
+            return None;
+        }
         let keys = path.keys();
         let n = keys.len();
         let (i0, _) = path.segment(open);

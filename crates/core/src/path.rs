@@ -1,6 +1,10 @@
 //! Camera paths: keys at increasing times and a scheme that interpolates between them.
 
+use std::sync::Arc;
+
 use glam::{DMat3, DMat4, DVec3};
+
+use crate::animated::AnimatedTransform;
 
 use crate::decompose::{check_linear, decompose, Trs};
 use crate::error::PathError;
@@ -52,6 +56,38 @@ pub struct CameraSample {
     pub fov_deg: f64,
 }
 
+/// world_from_camera without scale: each axis of the 3×3 part normalised (a camera has
+/// no scale; glTF 2.0 §3.10 — a scaled node would skew the rays).
+pub fn without_scale(m: DMat4) -> DMat4 {
+    DMat4::from_cols(
+        m.x_axis.truncate().normalize().extend(0.0),
+        m.y_axis.truncate().normalize().extend(0.0),
+        m.z_axis.truncate().normalize().extend(0.0),
+        m.w_axis,
+    )
+}
+
+/// The exact motion of a camera that no scheme reproduces from keys: a glTF camera
+/// node's chain root → node ([`AnimatedTransform`]: `STEP`, `CUBICSPLINE`, animated
+/// parents), evaluated at every t as [`without_scale`] of the product.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CameraChain {
+    /// The chain root → camera node.
+    pub transform: AnimatedTransform,
+    /// The camera as messages name it, e.g. `cameras[0] (node "Cam")`.
+    pub name: String,
+    /// Where a `STEP` sampler of the chain changes value, sorted: each time with the
+    /// sampler that makes the jump (`animations[a].samplers[s]`).
+    pub jumps: Vec<(f64, String)>,
+}
+
+impl CameraChain {
+    /// world_from_camera at `t`: [`without_scale`] of the chain's product at t.
+    pub fn world_from_camera(&self, t: f64) -> DMat4 {
+        without_scale(self.transform.world_from_object(t))
+    }
+}
+
 /// One segment's interpolator.
 #[derive(Clone, Debug)]
 enum Interp {
@@ -92,6 +128,11 @@ impl Interp {
 /// path returns that key's matrix exactly (for `lookat-lerp`: the LookAt matrix of the
 /// key's LookAt form, which for a matrix key drops scale and shear). A segment between
 /// identical keys returns that key exactly for every s.
+///
+/// A path made by [`CameraPath::from_animated`] carries its exact motion
+/// ([`CameraChain`]): [`CameraPath::sample`] evaluates the chain (held before the first
+/// and after the last key), while its keys are the chain at the key times, so
+/// everything keyed (segments, key matrices, tables, bounds) stays consistent.
 #[derive(Clone, Debug)]
 pub struct CameraPath {
     scheme: Scheme,
@@ -103,6 +144,15 @@ pub struct CameraPath {
     /// decompose(key matrix) of each key, for the schemes built on it; else empty.
     trs: Vec<Trs>,
     segments: Vec<Segment>,
+    /// The exact motion, for a path of [`CameraPath::from_animated`].
+    chain: Option<Arc<CameraChain>>,
+}
+
+/// Two paths are equal when their schemes, keys and exact motions are.
+impl PartialEq for CameraPath {
+    fn eq(&self, other: &Self) -> bool {
+        self.scheme == other.scheme && self.keys == other.keys && self.chain == other.chain
+    }
 }
 
 fn key_matrix(k: &Key, scheme: Scheme) -> Result<DMat4, PathError> {
@@ -270,7 +320,44 @@ impl CameraPath {
             lookats,
             trs,
             segments,
+            chain: None,
         })
+    }
+
+    /// The path of a camera that moves by `chain`: keyed `trs-slerp` through `keys` (the
+    /// chain's key times, each with the chain's matrix [`CameraChain::world_from_camera`]
+    /// and the camera's fov), sampled through the chain itself.
+    ///
+    /// # Errors
+    /// [`CameraPath::new`]'s for the keys; [`PathError::Key`] around
+    /// [`PathError::Invalid`] for a key that is not the chain's matrix at its time.
+    pub fn from_animated(keys: Vec<Key>, chain: CameraChain) -> Result<Self, PathError> {
+        for (i, k) in keys.iter().enumerate() {
+            if k.pose != Pose::Matrix(chain.world_from_camera(k.time)) {
+                return Err(PathError::Invalid(format!(
+                    "the key at t = {} is not the chain's matrix at that time",
+                    k.time
+                ))
+                .at_key(i));
+            }
+        }
+        let mut path = Self::new(Scheme::TrsSlerp, keys)?;
+        path.chain = Some(Arc::new(chain));
+        Ok(path)
+    }
+
+    /// The exact motion, for a path of [`CameraPath::from_animated`].
+    pub fn chain(&self) -> Option<&CameraChain> {
+        self.chain.as_deref()
+    }
+
+    /// The first jump of the exact motion in (open, close], where the shutter
+    /// [open, close] would see two poses.
+    pub fn jump_in(&self, open: f64, close: f64) -> Option<&(f64, String)> {
+        self.chain()?
+            .jumps
+            .iter()
+            .find(|(t, _)| *t > open && *t <= close)
     }
 
     /// The scheme.
@@ -335,8 +422,28 @@ impl CameraPath {
         (i, local_parameter(t, t0, t1))
     }
 
-    /// The camera at time `t`: the scheme's matrix and fov lerped in s.
+    /// The camera at time `t`: the scheme's matrix (the chain's, held outside the keys,
+    /// for a path of [`CameraPath::from_animated`]) and fov lerped in s.
     pub fn sample(&self, t: f64) -> CameraSample {
+        let keyed = self.keyed_sample(t);
+        match &self.chain {
+            None => keyed,
+            Some(c) => {
+                let held = if t.is_nan() {
+                    self.start_time()
+                } else {
+                    t.clamp(self.start_time(), self.end_time())
+                };
+                CameraSample {
+                    world_from_camera: c.world_from_camera(held),
+                    fov_deg: keyed.fov_deg,
+                }
+            }
+        }
+    }
+
+    /// The scheme's sample at `t` through the keys.
+    fn keyed_sample(&self, t: f64) -> CameraSample {
         let (i, s) = self.segment(t);
         if self.keys.len() == 1 || s == 0.0 {
             return CameraSample {
@@ -367,10 +474,15 @@ impl CameraPath {
         self.sample(t).world_from_camera
     }
 
-    /// True when every key gives the same matrix and fov (the path is constant).
+    /// True when every key gives the same matrix and fov and the exact motion, if any,
+    /// does not move (the path is constant).
     pub fn is_static(&self) -> bool {
         self.at_keys.windows(2).all(|w| w[0] == w[1])
             && self.keys.windows(2).all(|w| w[0].fov_deg == w[1].fov_deg)
+            && self.chain.as_ref().is_none_or(|c| {
+                c.transform
+                    .is_static_within(f64::NEG_INFINITY, f64::INFINITY)
+            })
     }
 
     /// Key times strictly inside (a, b).

@@ -94,11 +94,31 @@ impl CameraDesc {
     /// - `TableSize::Auto` takes the fewest entries whose bound
     ///   ([`CameraTable::auto`]) meets `max_error_px` at this frame size.
     ///
+    /// - A path with an exact motion ([`CameraPath::chain`]) refuses a jump inside the
+    ///   shutter and `lookup = exact` when it moves (no scheme re-evaluates the chain).
+    ///
     /// # Errors
     /// [`PathError::EmptyFrame`] for a zero-sized frame, [`PathError::EmptyTable`] for a
-    /// fixed size of 0 entries; the errors of [`CameraTable::auto`].
+    /// fixed size of 0 entries; [`PathError::CameraJumpInShutter`] for a jump of the
+    /// exact motion in (open, close]; [`PathError::ExactChain`] for `lookup = exact` on a
+    /// moving exact motion; the errors of [`CameraTable::auto`].
     pub fn frame_table(&self, width: u32, height: u32) -> Result<FrameTable, PathError> {
         let shutter = (self.shutter.open, self.shutter.close);
+        if let Some((time, sampler)) = self.path.jump_in(shutter.0, shutter.1) {
+            return Err(PathError::CameraJumpInShutter {
+                sampler: sampler.clone(),
+                time: *time,
+                open: shutter.0,
+                close: shutter.1,
+            });
+        }
+        if let Some(c) = self.path.chain() {
+            if self.lookup == Lookup::Exact && !self.path.is_static() {
+                return Err(PathError::ExactChain {
+                    camera: c.name.clone(),
+                });
+            }
+        }
         self.table_policy(
             &self.path,
             shutter,

@@ -24,10 +24,12 @@
 //! scales unevenly or shears) is the chain itself, which the tables sample exactly.
 //!
 //! ## The camera
-//! A camera path is keyed ([`crate::CameraPath`]): a camera node is read when it is
-//! `LINEAR` (or static) under a static similarity parent, the `trs-slerp` keys above;
-//! `STEP` and `CUBICSPLINE` camera channels and a camera under an animated ancestor are
-//! refused, naming the sampler or the node ([`camera_keys`]).
+//! A camera node `LINEAR` (or static) under a static similarity parent is keyed as the
+//! `trs-slerp` keys above. Any other camera (`STEP`, `CUBICSPLINE`, an animated
+//! ancestor, a parent that scales unevenly or shears) is its chain: a
+//! [`crate::CameraChain`] keyed at the chain's key times and sampled through the chain
+//! ([`crate::CameraPath::from_animated`]), with the jumps of its `STEP` samplers, which
+//! a frame's shutter refuses ([`camera_motion`]).
 
 use glam::{DMat4, DQuat, DVec3};
 
@@ -72,31 +74,16 @@ impl NodeTracks {
         t
     }
 
-    /// The first sampler of the node that is not `LINEAR`, if any.
-    fn not_linear(&self) -> Option<(&str, &'static str)> {
-        fn kind<V>(c: &Channel<V>) -> Option<&'static str> {
-            match c {
-                Channel::Step(_) => Some("STEP"),
-                Channel::Cubic(_) => Some("CUBICSPLINE"),
-                _ => None,
-            }
+    /// Where the node's `STEP` samplers change value, each time with its sampler.
+    fn jumps(&self) -> Vec<(f64, String)> {
+        fn of<V: crate::animated::ChannelValue>(a: &Animated<V>) -> Vec<(f64, String)> {
+            let t = a.channel.jump_times();
+            t.into_iter().map(|t| (t, a.sampler.clone())).collect()
         }
-        let t = self
-            .translation
-            .as_ref()
-            .map(|a| (a.sampler.as_str(), kind(&a.channel)));
-        let r = self
-            .rotation
-            .as_ref()
-            .map(|a| (a.sampler.as_str(), kind(&a.channel)));
-        let s = self
-            .scale
-            .as_ref()
-            .map(|a| (a.sampler.as_str(), kind(&a.channel)));
-        [t, r, s]
-            .into_iter()
-            .flatten()
-            .find_map(|(name, k)| k.map(|k| (name, k)))
+        let mut out = self.translation.as_ref().map_or(Vec::new(), of);
+        out.extend(self.rotation.as_ref().map_or(Vec::new(), of));
+        out.extend(self.scale.as_ref().map_or(Vec::new(), of));
+        out
     }
 
     /// The node's channels: each animated one from its sampler, the others constant at
@@ -357,44 +344,39 @@ pub(super) fn world_motion(
     })
 }
 
-/// The world key matrices of camera node `node` at its tracks' key times (`trs-slerp`
-/// keys, module docs), or `None` for a node without tracks.
+/// How a camera node moves: exact `trs-slerp` keys, or its chain (module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub(super) enum CameraMotion {
+    /// The world key matrices at the node's key times, which `trs-slerp` reproduces.
+    Keys(Vec<(f64, DMat4)>),
+    /// The chain root → node, and where each `STEP` sampler of it jumps.
+    Chain(AnimatedTransform, Vec<(f64, String)>),
+}
+
+/// The motion of camera node `node`: `None` when neither it nor an ancestor is animated;
+/// [`CameraMotion::Keys`] for a node that is `LINEAR` (or static) under a static
+/// similarity parent (the `trs-slerp` keys of the module docs, exact); else
+/// [`CameraMotion::Chain`], the chain itself with the jumps of its `STEP` samplers.
 ///
 /// # Errors
-/// A [`GltfError`] naming the sampler of a `STEP` or `CUBICSPLINE` camera channel, the
-/// node when an ancestor is animated, its parent's world transform is not a similarity,
-/// or its own transform is a matrix.
-pub(super) fn camera_keys(
+/// A [`GltfError`] naming an animated node of the chain whose transform is a matrix.
+pub(super) fn camera_motion(
     doc: &Document,
     hierarchy: &Hierarchy,
     tracks: &[NodeTracks],
     node: usize,
-) -> Result<Option<Vec<(f64, DMat4)>>, GltfError> {
-    if let Some(a) = hierarchy
-        .ancestors(node)
-        .find(|&a| !tracks[a].key_times().is_empty())
-    {
-        return Err(doc.error(
-            format!("nodes[{node}]"),
-            format!("is a camera under an animated ancestor, nodes[{a}]: a camera path is keyed, and a composed hierarchy is no keyed path; animate the camera node itself (e.g. Blender's export with `Always Sample Animations`)"),
-        ));
-    }
-    if let Some((sampler, kind)) = tracks[node].not_linear() {
-        return Err(doc.error(
-            sampler,
-            format!("animates camera nodes[{node}] by {kind}: a camera path is keyed through LINEAR keys (trs-slerp); STEP and CUBICSPLINE cameras are not read (bake the camera to LINEAR keys)"),
-        ));
-    }
+) -> Result<Option<CameraMotion>, GltfError> {
     let Some(chain) = chain(doc, hierarchy, tracks, node)? else {
         return Ok(None);
     };
-    let keys = chain
-        .trs_slerp_keys(f64::NEG_INFINITY, f64::INFINITY)
-        .ok_or_else(|| {
-            doc.error(
-                format!("nodes[{node}]"),
-                "is animated under a parent whose world transform scales unevenly or shears: not read (the product is no trs-slerp path)",
-            )
-        })?;
-    Ok(Some(keys))
+    if let Some(keys) = chain.trs_slerp_keys(f64::NEG_INFINITY, f64::INFINITY) {
+        return Ok(Some(CameraMotion::Keys(keys)));
+    }
+    let mut jumps: Vec<(f64, String)> = hierarchy
+        .ancestors(node)
+        .chain([node])
+        .flat_map(|j| tracks[j].jumps())
+        .collect();
+    jumps.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(Some(CameraMotion::Chain(chain, jumps)))
 }

@@ -4,11 +4,11 @@
 
 use glam::{DMat4, DVec3};
 
-use super::animation::{camera_keys, NodeTracks};
+use super::animation::{camera_motion, CameraMotion, NodeTracks};
 use super::document::Document;
 use super::error::GltfError;
 use super::nodes::Hierarchy;
-use crate::path::{Key, Pose};
+use crate::path::{without_scale, CameraChain, Key, Pose};
 use crate::scene::Sun;
 
 /// The camera read from a glTF file.
@@ -20,21 +20,15 @@ pub struct GltfCamera {
     /// `cameras[0] (node "Camera")` (`(nodes[2])` for a node without a name).
     pub object: String,
     /// Its keys: one (a static camera, at the shot's start time), or one per key time of
-    /// the node's tracks (trs-slerp reproduces them exactly: [`super::animation`]).
+    /// the node's tracks (trs-slerp reproduces them exactly: [`super::animation`]), or
+    /// one per key time of its chain (with [`GltfCamera::chain`]).
     pub keys: Vec<Key>,
+    /// The exact motion of a camera that trs-slerp does not reproduce (`STEP`,
+    /// `CUBICSPLINE`, an animated parent: [`super::animation`]); its keys are the chain
+    /// at its key times ([`crate::CameraPath::from_animated`]).
+    pub chain: Option<CameraChain>,
     /// `aspectRatio` (width / height), when the file gives one.
     pub aspect_ratio: Option<f64>,
-}
-
-/// world_from_camera without the node's scale: each axis of the 3×3 part normalised
-/// (glTF's camera has no scale; a scaled node would skew Shutter's rays).
-fn rigid(m: DMat4) -> DMat4 {
-    DMat4::from_cols(
-        m.x_axis.truncate().normalize().extend(0.0),
-        m.y_axis.truncate().normalize().extend(0.0),
-        m.z_axis.truncate().normalize().extend(0.0),
-        m.w_axis,
-    )
 }
 
 /// The camera of node `node` (perspective only).
@@ -68,24 +62,44 @@ fn camera_of(
     if aspect_ratio.is_some_and(|a| !(a.is_finite() && a > 0.0)) {
         return Err(doc.error(object, "aspectRatio must be positive"));
     }
-    let poses = camera_keys(doc, hierarchy, tracks, node.index())?
-        .unwrap_or_else(|| vec![(start, world[node.index()])]);
-    let keys = poses
-        .into_iter()
-        .map(|(time, m)| Key {
-            time,
-            pose: Pose::Matrix(rigid(m)),
-            fov_deg,
-        })
-        .collect();
     let object = match node.name() {
         Some(name) => format!("{object} (node {name:?})"),
         None => format!("{object} (nodes[{}])", node.index()),
+    };
+    let key = |time: f64, m: DMat4| Key {
+        time,
+        pose: Pose::Matrix(m),
+        fov_deg,
+    };
+    let (keys, chain) = match camera_motion(doc, hierarchy, tracks, node.index())? {
+        None => (vec![key(start, without_scale(world[node.index()]))], None),
+        Some(CameraMotion::Keys(poses)) => (
+            poses
+                .into_iter()
+                .map(|(t, m)| key(t, without_scale(m)))
+                .collect(),
+            None,
+        ),
+        Some(CameraMotion::Chain(transform, jumps)) => {
+            let chain = CameraChain {
+                transform,
+                name: object.clone(),
+                jumps,
+            };
+            let keys = chain
+                .transform
+                .key_times()
+                .into_iter()
+                .map(|t| key(t, chain.world_from_camera(t)))
+                .collect();
+            (keys, Some(chain))
+        }
     };
     Ok(GltfCamera {
         node: node.index(),
         object,
         keys,
+        chain,
         aspect_ratio,
     })
 }
@@ -97,7 +111,7 @@ fn camera_of(
 /// # Errors
 /// A [`GltfError`] naming `nodes` when the named node is absent or has no camera, the
 /// camera when it is orthographic or its `yfov`/`aspectRatio` is out of range, and the
-/// node when its motion cannot be read ([`camera_keys`]).
+/// node when its motion cannot be read ([`camera_motion`]).
 pub(super) fn camera(
     doc: &Document,
     hierarchy: &Hierarchy,

@@ -1,14 +1,14 @@
 //! Motion beyond one LINEAR node, against closed forms written out here: STEP holds and
 //! jumps where the file says, CUBICSPLINE follows the Hermite curve with the file's
 //! tangents at non-uniform spacing, animated ancestors and a non-similarity parent
-//! compose as hand-multiplied matrices, and the camera's refusals name the sampler or
-//! node.
+//! compose as hand-multiplied matrices, and so does a camera's chain; a camera's STEP
+//! cut inside a frame's shutter is refused naming the sampler.
 
 use glam::{DMat4, DQuat, DVec3};
 
 use super::fixture::GltfWriter;
 use super::read_gltf;
-use super::tests::{dir, err, simple, triangle, write, CAMERA};
+use super::tests::{dir, simple, triangle, write, CAMERA};
 use crate::transform_path::{MotionPiece, TransformPath};
 
 /// One sampler's JSON over new accessors: key times, values of `ty` (`n` components),
@@ -275,55 +275,126 @@ fn a_non_similarity_parent_composes_exactly() {
     }
 }
 
-/// The camera path is keyed: a STEP or CUBICSPLINE camera channel is refused naming its
-/// sampler, a camera under an animated node naming the camera node and the ancestor.
+/// The Hermite value of glTF 2.0 Appendix C on [t₀, t₀ + h] at t, written out:
+/// (2s³ − 3s² + 1)·v₀ + h·(s³ − 2s² + s)·b₀ + (−2s³ + 3s²)·v₁ + h·(s³ − s²)·a₁.
+fn hermite(v0: DQuat, b0: DQuat, a1: DQuat, v1: DQuat, t0: f64, h: f64, t: f64) -> DQuat {
+    let s = (t - t0) / h;
+    let (s2, s3) = (s * s, s * s * s);
+    v0 * (2.0 * s3 - 3.0 * s2 + 1.0)
+        + b0 * (h * (s3 - 2.0 * s2 + s))
+        + v1 * (-2.0 * s3 + 3.0 * s2)
+        + a1 * (h * (s3 - s2))
+}
+
+/// A camera rig: the parent translates LINEAR x 0 → 2 over [0, 1], the camera node (at
+/// z = 5 under it) rotates CUBICSPLINE about y over [0, 2] (keys identity and 90°, with
+/// out-tangent b₀ and in-tangent a₁): the loaded scene's camera is T(2·min(t, 1), 0, 0)·
+/// T(0, 0, 5)·R(q(t)/|q(t)|), q the Hermite sum by hand, at every t, held outside [0, 2].
 #[test]
-fn camera_refusals_name_the_sampler_or_the_node() {
-    let d = dir("anim-camera");
-    for interp in ["STEP", "CUBICSPLINE"] {
-        let mut w = GltfWriter::new();
-        let values: Vec<f32> = if interp == "STEP" {
-            vec![0.0, 0.0, 5.0, 1.0, 0.0, 5.0]
-        } else {
-            [
-                [0.0; 3],
-                [0.0, 0.0, 5.0],
-                [0.0; 3],
-                [0.0; 3],
-                [1.0, 0.0, 5.0],
-                [0.0; 3],
-            ]
-            .concat()
-        };
-        let s = sampler(&mut w, &[0.0, 1.0], &values, "VEC3", interp);
-        let anim = animation(&[(s, 1, "translation")]);
-        let members = simple(&mut w, "", "", &anim);
-        let f = write(&d, &format!("{interp}.glb"), &w.glb(&members));
-        let e = err(&f, None);
-        assert_eq!(e.object, "animations[0].samplers[0]", "{e}");
-        assert!(
-            e.message.contains(interp) && e.message.contains("nodes[1]"),
-            "{e}"
-        );
-    }
+fn a_camera_rig_is_the_hand_multiplied_chain() {
     let mut w = GltfWriter::new();
     let (pos, idx) = triangle(&mut w);
-    let s = sampler(
+    let tr = sampler(
         &mut w,
         &[0.0, 1.0],
-        &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+        &[0.0, 0.0, 0.0, 2.0, 0.0, 0.0],
         "VEC3",
         "LINEAR",
     );
-    let anim = animation(&[(s, 0, "translation")]);
+    let half = std::f32::consts::FRAC_1_SQRT_2;
+    let rot = [
+        [0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+        [0.0, 0.6, 0.0, 0.0],
+        [0.0, 0.4, 0.0, 0.0],
+        [0.0, half, 0.0, half],
+        [0.0, 0.0, 0.0, 0.0],
+    ]
+    .concat();
+    let r = sampler(&mut w, &[0.0, 2.0], &rot, "VEC4", "CUBICSPLINE");
+    let anim = animation(&[(tr, 0, "translation"), (r, 2, "rotation")]);
     let members = format!(
-        "\"scenes\": [{{\"nodes\": [0]}}], \"nodes\": [{{\"children\": [1, 2]}}, {{\"mesh\": 0}}, \
-         {{\"camera\": 0, \"translation\": [0.0, 0.0, 5.0]}}], \
+        "\"scenes\": [{{\"nodes\": [0, 1]}}], \"nodes\": [{{\"children\": [2]}}, {{\"mesh\": 0}}, \
+         {{\"name\": \"Cam\", \"camera\": 0, \"translation\": [0.0, 0.0, 5.0]}}], \
          \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}, \"indices\": {idx}}}]}}], \
          {CAMERA}{anim}"
     );
-    let f = write(&d, "rig.glb", &w.glb(&members));
-    let e = err(&f, None);
-    assert_eq!(e.object, "nodes[2]", "{e}");
-    assert!(e.message.contains("animated ancestor, nodes[0]"), "{e}");
+    let f = write(&dir("anim-rig"), "rig.glb", &w.glb(&members));
+    let scene = crate::scene::load_scene(&f).unwrap();
+    let path = &scene.camera.path;
+    assert!(path.chain().is_some());
+    let h = f64::from(half);
+    let (v0, v1) = (DQuat::IDENTITY, DQuat::from_xyzw(0.0, h, 0.0, h));
+    let b0 = DQuat::from_xyzw(0.0, f64::from(0.6f32), 0.0, 0.0);
+    let a1 = DQuat::from_xyzw(0.0, f64::from(0.4f32), 0.0, 0.0);
+    let want = |t: f64| {
+        let t = t.clamp(0.0, 2.0);
+        let q = hermite(v0, b0, a1, v1, 0.0, 2.0, t);
+        translation(2.0 * t.min(1.0), 0.0, 0.0)
+            * translation(0.0, 0.0, 5.0)
+            * DMat4::from_quat(q / q.length())
+    };
+    for t in [-1.0, 0.0, 0.3, 0.5, 0.9, 1.0, 1.4, 1.75, 2.0, 3.0] {
+        assert_close(
+            path.world_from_camera(t),
+            want(t),
+            1e-6,
+            &format!("t = {t}"),
+        );
+    }
+    let times: Vec<f64> = path.keys().iter().map(|k| k.time).collect();
+    assert_eq!(times, [0.0, 1.0, 2.0]);
+    assert!(!path.is_static());
+    // The keyed trs-slerp between the keys is not the chain: at t = 1.4 the rotation's
+    // Hermite sum is off the slerp, so the chain is what is sampled.
+    let slerp = crate::CameraPath::new(crate::Scheme::TrsSlerp, path.keys().to_vec()).unwrap();
+    assert!(!slerp.world_from_camera(1.4).abs_diff_eq(want(1.4), 1e-4));
+}
+
+/// STEP translation keys x = 0, 1, 2 at 0, 1.5/24 and 3.1/24 s on the camera node:
+/// frames 1 and 2 (24 fps, 180°, centred: [(f − ¼)/24, (f + ¼)/24]) see x = 0 and 1
+/// and table; frame 3 holds the jump at 3.1/24 and is refused naming the sampler; the
+/// glTF camera's `lookup = exact` is refused naming the camera.
+#[test]
+fn a_step_camera_cuts_between_frames_only() {
+    let mut w = GltfWriter::new();
+    let (t1, t2) = (1.5f32 / 24.0, 3.1f32 / 24.0);
+    let s = sampler(
+        &mut w,
+        &[0.0, t1, t2],
+        &[0.0, 0.0, 5.0, 1.0, 0.0, 5.0, 2.0, 0.0, 5.0],
+        "VEC3",
+        "STEP",
+    );
+    let anim = animation(&[(s, 1, "translation")]);
+    let members = simple(&mut w, "", "", &anim);
+    let f = write(&dir("anim-step-camera"), "step.glb", &w.glb(&members));
+    let scene = crate::scene::load_scene(&f).unwrap();
+    for (frame, x) in [(1, 0.0), (2, 1.0)] {
+        let at = scene.at_frame(frame).unwrap();
+        let mid = 0.5 * (at.camera.shutter.open + at.camera.shutter.close);
+        assert_close(
+            at.camera.path.world_from_camera(mid),
+            translation(x, 0.0, 5.0),
+            0.0,
+            &format!("frame {frame}"),
+        );
+        at.camera.frame_table(64, 48).unwrap();
+    }
+    let at = scene.at_frame(3).unwrap();
+    match at.camera.frame_table(64, 48) {
+        Err(crate::PathError::CameraJumpInShutter { sampler, time, .. }) => {
+            assert_eq!(sampler, "animations[0].samplers[0]");
+            assert_eq!(time, f64::from(t2));
+        }
+        other => panic!("frame 3: {other:?}"),
+    }
+    let mut exact = scene.at_frame(1).unwrap().camera;
+    exact.lookup = crate::Lookup::Exact;
+    match exact.frame_table(64, 48) {
+        Err(e @ crate::PathError::ExactChain { .. }) => {
+            assert!(e.to_string().contains("cameras[0] (node \"Cam\")"), "{e}");
+        }
+        other => panic!("exact: {other:?}"),
+    }
 }

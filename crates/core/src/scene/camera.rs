@@ -297,14 +297,19 @@ fn rolling(raw: Option<&Spanned<RawRolling>>) -> Result<RollingShutter, Located>
 /// warp, budget, table size, keys, shutter, then the path the scheme builds; with the
 /// film clock of the scene's frames ([`film_clock`]).
 pub(super) fn camera(raw: &Spanned<RawCamera>) -> Result<(CameraDesc, Option<FilmClock>), Located> {
-    camera_with_keys(raw.get_ref(), raw.span(), || keys(&raw.get_ref().keys))
+    camera_with_keys(raw.get_ref(), raw.span(), None, || {
+        keys(&raw.get_ref().keys)
+    })
 }
 
 /// A `[camera]` table whose keys come from `keys` (the table's own, or a glTF camera's),
-/// checked as [`camera`] does; `span` locates errors of the path.
+/// checked as [`camera`] does; `span` locates errors of the path. A glTF camera's
+/// `chain` makes the path [`CameraPath::from_animated`] under the default `trs-slerp`
+/// scheme; another scheme interpolates the chain's keys as it would any keys.
 pub(super) fn camera_with_keys<K>(
     c: &RawCamera<K>,
     span: std::ops::Range<usize>,
+    chain: Option<&crate::path::CameraChain>,
     keys: impl FnOnce() -> Result<Vec<Key>, Located>,
 ) -> Result<(CameraDesc, Option<FilmClock>), Located> {
     let scheme = match &c.scheme {
@@ -331,8 +336,11 @@ pub(super) fn camera_with_keys<K>(
         (Some(_), Some(clock)) => film_interval(c, clock, &keys)?,
         _ => shutter_interval(c.shutter.as_ref(), &keys)?,
     };
-    let path = CameraPath::new(scheme, keys)
-        .map_err(|e| Located::new(span, format!("camera path ({scheme}): {e}")))?;
+    let path = match chain {
+        Some(chain) if scheme == Scheme::TrsSlerp => CameraPath::from_animated(keys, chain.clone()),
+        _ => CameraPath::new(scheme, keys),
+    }
+    .map_err(|e| Located::new(span, format!("camera path ({scheme}): {e}")))?;
     let desc = CameraDesc {
         path,
         shutter: Shutter { open, close, warp },

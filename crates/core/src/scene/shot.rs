@@ -93,7 +93,9 @@ fn build(raw: &RawGltfScene, dir: &Path) -> Result<(SceneDesc, Vec<String>), Sce
         }),
     };
     let (camera, film) = match own_keys {
-        Some(k) => camera_with_keys(&c, rc.span(), || keys(&k)).map_err(SceneOrLocated::Located)?,
+        Some(k) => {
+            camera_with_keys(&c, rc.span(), None, || keys(&k)).map_err(SceneOrLocated::Located)?
+        }
         None => {
             let Some(cam) = &shot.camera else {
                 return Err(SceneOrLocated::Gltf(GltfError {
@@ -102,7 +104,7 @@ fn build(raw: &RawGltfScene, dir: &Path) -> Result<(SceneDesc, Vec<String>), Sce
                     message: "the file has no camera and the scene gives no `[[camera.keys]]`: export one (Blender: enable `export_cameras`, Include → Cameras) or give the keys".into(),
                 }));
             };
-            camera_with_keys(&c, rc.span(), || Ok(cam.keys.clone()))
+            camera_with_keys(&c, rc.span(), cam.chain.as_ref(), || Ok(cam.keys.clone()))
                 .map_err(SceneOrLocated::Located)?
         }
     };

@@ -282,6 +282,10 @@ pub(crate) fn static_within(path: &CameraPath, open: f64, close: f64) -> bool {
     if path.is_static() {
         return true;
     }
+    if let Some(c) = path.chain() {
+        // Equal samples at the keys say nothing between them (a cubic's tangents).
+        return c.transform.is_static_within(open, close);
+    }
     let (a, b) = key_range(path, open, close);
     let first = path.sample(path.keys()[a].time);
     (a..=b).all(|i| path.sample(path.keys()[i].time) == first)
@@ -290,6 +294,10 @@ pub(crate) fn static_within(path: &CameraPath, open: f64, close: f64) -> bool {
 /// True when linear lookup of 2 entries reproduces the path over [open, close]: same 3×3
 /// part and fov at every key involved, and the eye linear in t.
 fn linear_exact(path: &CameraPath, open: f64, close: f64) -> bool {
+    if path.chain().is_some() {
+        // The keys do not shape the exact motion between them: no shortcut.
+        return false;
+    }
     let (a, b) = key_range(path, open, close);
     let first = path.sample(path.keys()[a].time);
     let l0 = DMat3::from_mat4(first.world_from_camera);
@@ -577,5 +585,74 @@ mod tests {
         assert_eq!(t.lookup(p, Lookup::Exact, 0.3), p.sample(0.3));
         // The bound's `Display` and the lookup names are tested beside them
         // (`pixel_error`, `table::lookup`).
+    }
+
+    /// A CUBICSPLINE camera (a rotation Hermite track about a tilted axis through keys at
+    /// 0, 0.4 and 1 with tangents that bend it off the slerp, the eye moving LINEAR):
+    /// `auto` sizes its table through the exact chain, and the table meets its stated
+    /// bound under dense sampling of the chain (the angle between corresponding rays,
+    /// as the bound tests measure), with the bound within the budget.
+    #[test]
+    fn a_cubicspline_camera_table_meets_its_bound() {
+        use crate::animated::{AnimatedTransform, Channel, Level, Track, TrsChannels};
+        use crate::path::{CameraChain, Pose};
+        use crate::scheme::cubic::{HermiteKey, HermiteTrack};
+        use glam::DQuat;
+        let axis = DVec3::new(0.3, 1.0, 0.2).normalize();
+        let key = |time: f64, deg: f64, tangent: f64| HermiteKey {
+            time,
+            in_tangent: DQuat::from_xyzw(0.0, tangent, 0.0, 0.0),
+            value: DQuat::from_axis_angle(axis, deg.to_radians()),
+            out_tangent: DQuat::from_xyzw(tangent, -tangent, 0.0, 0.0),
+        };
+        let rotation = HermiteTrack::new(vec![
+            key(0.0, 0.0, 0.0),
+            key(0.4, 25.0, 0.9),
+            key(1.0, 40.0, -0.5),
+        ])
+        .unwrap();
+        let eye = Track::new(
+            vec![0.0, 1.0],
+            vec![DVec3::new(0.0, 1.0, 5.0), DVec3::new(1.0, 1.0, 4.0)],
+        )
+        .unwrap();
+        let chain = CameraChain {
+            transform: AnimatedTransform::new(vec![Level::Animated(TrsChannels {
+                translation: Channel::Linear(eye),
+                rotation: Channel::Cubic(rotation),
+                scale: Channel::Constant(DVec3::ONE),
+            })]),
+            name: "cameras[0]".into(),
+            jumps: Vec::new(),
+        };
+        let keys = chain
+            .transform
+            .key_times()
+            .into_iter()
+            .map(|t| Key {
+                time: t,
+                pose: Pose::Matrix(chain.world_from_camera(t)),
+                fov_deg: 40.0,
+            })
+            .collect();
+        let path = CameraPath::from_animated(keys, chain).unwrap();
+        let (w, h) = (640, 480);
+        for lookup in [Lookup::Nearest, Lookup::Linear] {
+            let budget = ErrorBudget {
+                width: w,
+                height: h,
+                max_error_px: 0.25,
+            };
+            let (table, bound) = CameraTable::auto(&path, 0.1, 0.9, lookup, budget).unwrap();
+            assert!(bound.max_error_px <= 0.25, "{lookup}: {bound}");
+            let measured = measured_angle(&table, &path, lookup, w, h, 3000).to_degrees() * 3600.0;
+            assert!(measured > 0.0, "{lookup}");
+            assert!(
+                measured <= bound.max_angle_arcsec * (1.0 + 1e-9) + 1e-9,
+                "{lookup} n={}: measured {measured}″ > bound {}″",
+                table.len(),
+                bound.max_angle_arcsec
+            );
+        }
     }
 }
