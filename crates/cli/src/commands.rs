@@ -70,7 +70,7 @@ pub(crate) fn apply_overrides(
 }
 
 fn with_scheme(path: &CameraPath, scheme: Scheme) -> Result<CameraPath> {
-    CameraPath::new(scheme, path.keys().to_vec())
+    path.with_scheme(scheme)
         .map_err(|e| bad(anyhow::anyhow!("the camera path cannot use {scheme}: {e}")))
 }
 

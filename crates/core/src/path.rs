@@ -346,6 +346,19 @@ impl CameraPath {
         Ok(path)
     }
 
+    /// The same keys under `scheme`: a path of [`CameraPath::from_animated`] keeps its
+    /// exact motion under `trs-slerp` (its nominal scheme); any other scheme interpolates
+    /// the keys alone ([`CameraPath::new`]).
+    ///
+    /// # Errors
+    /// [`CameraPath::new`]'s for the keys under `scheme`.
+    pub fn with_scheme(&self, scheme: Scheme) -> Result<Self, PathError> {
+        match &self.chain {
+            Some(_) if scheme == Scheme::TrsSlerp => Ok(self.clone()),
+            _ => Self::new(scheme, self.keys.clone()),
+        }
+    }
+
     /// The exact motion, for a path of [`CameraPath::from_animated`].
     pub fn chain(&self) -> Option<&CameraChain> {
         self.chain.as_deref()

@@ -349,6 +349,11 @@ fn a_camera_rig_is_the_hand_multiplied_chain() {
     // Hermite sum is off the slerp, so the chain is what is sampled.
     let slerp = crate::CameraPath::new(crate::Scheme::TrsSlerp, path.keys().to_vec()).unwrap();
     assert!(!slerp.world_from_camera(1.4).abs_diff_eq(want(1.4), 1e-4));
+    // Equality sees the chain; `--scheme trs-slerp` keeps it, another scheme drops it.
+    assert!(slerp != *path);
+    assert!(path.with_scheme(crate::Scheme::TrsSlerp).unwrap() == *path);
+    let screw = path.with_scheme(crate::Scheme::Screw).unwrap();
+    assert!(screw.chain().is_none() && screw.scheme() == crate::Scheme::Screw);
 }
 
 /// STEP translation keys x = 0, 1, 2 at 0, 1.5/24 and 3.1/24 s on the camera node:
