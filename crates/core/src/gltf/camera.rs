@@ -24,7 +24,7 @@ pub struct GltfCamera {
     /// one per key time of its chain (with [`GltfCamera::chain`]).
     pub keys: Vec<Key>,
     /// The exact motion of a camera that trs-slerp does not reproduce (`STEP`,
-    /// `CUBICSPLINE`, an animated parent: [`super::animation`]); its keys are the chain
+    /// `CUBICSPLINE`, an animated parent, a parent that shears); its keys are the chain
     /// at its key times ([`crate::CameraPath::from_animated`]).
     pub chain: Option<CameraChain>,
     /// `aspectRatio` (width / height), when the file gives one.
