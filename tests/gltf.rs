@@ -446,23 +446,8 @@ fn a_size_of_another_shape_than_the_camera_is_refused() {
 #[test]
 fn a_step_camera_cuts_between_frames_and_refuses_a_cut_inside_one() {
     let d = dir("step-camera");
-    let mut w = GltfWriter::new();
-    let pos = w.floats(&QUAD, "VEC3", 3);
-    let idx = w.indices(&QUAD_INDICES);
-    let t = w.floats(&[0.0, 1.5 / 24.0, 3.1 / 24.0], "SCALAR", 1);
-    let cam = w.floats(&[0.5, 0.5, 4.0, 1.0, 0.5, 4.0, 1.5, 0.5, 4.0], "VEC3", 3);
-    let members = format!(
-        "\"scenes\": [{{\"nodes\": [0, 1]}}], \
-         \"nodes\": [{{\"mesh\": 0, \"translation\": [-1.5, -1.5, -1.0], \"scale\": [4.0, 4.0, 4.0]}}, \
-           {{\"name\": \"Cam\", \"camera\": 0, \"translation\": [0.5, 0.5, 4.0]}}], \
-         \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}, \"indices\": {idx}, \"material\": 0}}]}}], \
-         \"materials\": [{{\"emissiveFactor\": [1.0, 0.75, 0.5], \"doubleSided\": true}}], \
-         \"cameras\": [{{\"type\": \"perspective\", \"perspective\": {{\"yfov\": {YFOV:?}, \"aspectRatio\": 1.5, \"znear\": 0.1}}}}], \
-         \"animations\": [{{\"samplers\": [{{\"input\": {t}, \"output\": {cam}, \"interpolation\": \"STEP\"}}], \
-           \"channels\": [{{\"sampler\": 0, \"target\": {{\"node\": 1, \"path\": \"translation\"}}}}]}}]"
-    );
     let f = d.join("step.glb");
-    std::fs::write(&f, w.glb(&members)).unwrap();
+    std::fs::write(&f, step_camera_glb(&[0.0, 1.5 / 24.0, 3.1 / 24.0])).unwrap();
     let frames = |range: &str| {
         let (s, o) = (
             f.display().to_string(),
@@ -497,5 +482,31 @@ fn a_step_camera_cuts_between_frames_and_refuses_a_cut_inside_one() {
         e.contains("frame 3") && e.contains("animations[0].samplers[0]"),
         "{e}"
     );
+    assert_eq!(
+        e.matches("a cut belongs between frames").count(),
+        1,
+        "the reason is said once: {e}"
+    );
     assert!(!d.join("f_3.png").exists(), "frame 3 was written");
+}
+
+/// A glb whose camera steps through x = 0.5, 1, 1.5 at `times` (STEP translation keys)
+/// before the emissive background quad.
+fn step_camera_glb(times: &[f32; 3]) -> Vec<u8> {
+    let mut w = GltfWriter::new();
+    let pos = w.floats(&QUAD, "VEC3", 3);
+    let idx = w.indices(&QUAD_INDICES);
+    let t = w.floats(times, "SCALAR", 1);
+    let cam = w.floats(&[0.5, 0.5, 4.0, 1.0, 0.5, 4.0, 1.5, 0.5, 4.0], "VEC3", 3);
+    let members = format!(
+        "\"scenes\": [{{\"nodes\": [0, 1]}}], \
+         \"nodes\": [{{\"mesh\": 0, \"translation\": [-1.5, -1.5, -1.0], \"scale\": [4.0, 4.0, 4.0]}}, \
+           {{\"name\": \"Cam\", \"camera\": 0, \"translation\": [0.5, 0.5, 4.0]}}], \
+         \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}, \"indices\": {idx}, \"material\": 0}}]}}], \
+         \"materials\": [{{\"emissiveFactor\": [1.0, 0.75, 0.5], \"doubleSided\": true}}], \
+         \"cameras\": [{{\"type\": \"perspective\", \"perspective\": {{\"yfov\": {YFOV:?}, \"aspectRatio\": 1.5, \"znear\": 0.1}}}}], \
+         \"animations\": [{{\"samplers\": [{{\"input\": {t}, \"output\": {cam}, \"interpolation\": \"STEP\"}}], \
+           \"channels\": [{{\"sampler\": 0, \"target\": {{\"node\": 1, \"path\": \"translation\"}}}}]}}]"
+    );
+    w.glb(&members)
 }

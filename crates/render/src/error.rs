@@ -40,9 +40,10 @@ pub enum RenderError {
         /// What went wrong.
         message: String,
     },
-    /// The camera path refused a table or pose.
+    /// The camera path refused a table or pose (its message is part of this one, so it
+    /// is not also given as the source: `{:#}` would print it twice).
     #[error("camera: {0}")]
-    Camera(#[from] shutter_core::PathError),
+    Camera(shutter_core::PathError),
     /// `lookup = "exact"` with a scheme the shader does not evaluate.
     #[error("lookup `exact` is not available for scheme `{scheme}`: the shader evaluates matrix-lerp, lookat-lerp and trs-slerp exactly; use lookup `nearest` or `linear` with a table")]
     ExactUnsupported {
@@ -64,4 +65,10 @@ pub enum RenderError {
     /// The GPU refused something (device request, validation, mapping).
     #[error("GPU: {0}")]
     Gpu(String),
+}
+
+impl From<shutter_core::PathError> for RenderError {
+    fn from(e: shutter_core::PathError) -> Self {
+        RenderError::Camera(e)
+    }
 }
