@@ -11,7 +11,17 @@ use moving_common::{
     scene, tracking_shot, TwoWindows, JUMPING_TEAPOT, STILL, THREE_MOVERS,
 };
 use shutter_core::Lookup;
-use shutter_render::{FrameCamera, Scene};
+use shutter_render::{FrameCamera, Image, Scene};
+
+/// The GPU image equals the CPU reference's: the same primitive at ≥ 99.9% of the
+/// pixels and the colours within `gpu_render.rs`'s tolerances (written as `name` on
+/// failure).
+fn assert_gpu_equals_cpu(name: &str, gpu: &Image, cpu: &Image) {
+    let same = same_primitive_fraction(gpu, cpu);
+    eprintln!("{name}: same primitive {same:.5}");
+    assert!(same >= 0.999, "{name}: {same}");
+    assert_images_close(name, gpu, cpu, 2e-3, 0.01, 0.005);
+}
 
 /// The GPU's sample-0 hits equal the oracle's for ≥ 99.9% of the pixels on a scene with
 /// a translating, a spinning (360° in four keys) and a scaling teapot sharing one tree.
@@ -74,17 +84,7 @@ fn gpu_equals_cpu_across_a_jump() {
         let scene = windows.load(&desc, lookup, 5);
         let gpu = render_gpu(&scene, &camera, s);
         let cpu = render_cpu(&scene, &camera, s);
-        let same = same_primitive_fraction(&gpu, &cpu);
-        eprintln!("{lookup:?}: same primitive {same:.5}");
-        assert!(same >= 0.999, "{lookup:?}: {same}");
-        assert_images_close(
-            &format!("gpu-vs-cpu-jump-{lookup:?}"),
-            &gpu,
-            &cpu,
-            2e-3,
-            0.01,
-            0.005,
-        );
+        assert_gpu_equals_cpu(&format!("gpu-vs-cpu-jump-{lookup:?}"), &gpu, &cpu);
     }
 }
 
@@ -117,17 +117,7 @@ fn gpu_equals_cpu_for_moving_meshes() {
         let camera = FrameCamera::new(&desc.camera, s.width, s.height).unwrap();
         let gpu = render_gpu(&scene, &camera, s);
         let cpu = render_cpu(&scene, &camera, s);
-        let same = same_primitive_fraction(&gpu, &cpu);
-        eprintln!("{lookup}: same primitive {same:.5}");
-        assert!(same >= 0.999, "{lookup}: {same}");
-        assert_images_close(
-            &format!("gpu-vs-cpu-moving-{lookup}"),
-            &gpu,
-            &cpu,
-            2e-3,
-            0.01,
-            0.005,
-        );
+        assert_gpu_equals_cpu(&format!("gpu-vs-cpu-moving-{lookup}"), &gpu, &cpu);
     }
 }
 
