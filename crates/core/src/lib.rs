@@ -42,6 +42,7 @@
 pub use glam;
 
 pub mod animated;
+pub mod cut;
 pub mod decompose;
 pub mod dual_quat;
 pub mod error;

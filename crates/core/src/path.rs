@@ -5,6 +5,7 @@ use std::sync::Arc;
 use glam::{DMat3, DMat4, DVec3};
 
 use crate::animated::AnimatedTransform;
+use crate::cut::CutHold;
 
 use crate::decompose::{check_linear, decompose, Trs};
 use crate::error::PathError;
@@ -146,12 +147,18 @@ pub struct CameraPath {
     segments: Vec<Segment>,
     /// The exact motion, for a path of [`CameraPath::from_animated`].
     chain: Option<Arc<CameraChain>>,
+    /// A frame's hold of the exact motion around the cuts at its shutter's edges
+    /// ([`crate::scene::CameraDesc::frame_path`]); boxed, as most paths have none.
+    hold: Option<Box<CutHold>>,
 }
 
-/// Two paths are equal when their schemes, keys and exact motions are.
+/// Two paths are equal when their schemes, keys, exact motions and holds are.
 impl PartialEq for CameraPath {
     fn eq(&self, other: &Self) -> bool {
-        self.scheme == other.scheme && self.keys == other.keys && self.chain == other.chain
+        self.scheme == other.scheme
+            && self.keys == other.keys
+            && self.chain == other.chain
+            && self.hold == other.hold
     }
 }
 
@@ -321,6 +328,7 @@ impl CameraPath {
             trs,
             segments,
             chain: None,
+            hold: None,
         })
     }
 
@@ -362,6 +370,24 @@ impl CameraPath {
     /// The exact motion, for a path of [`CameraPath::from_animated`].
     pub fn chain(&self) -> Option<&CameraChain> {
         self.chain.as_deref()
+    }
+
+    /// The same path with the exact motion held by `hold` (a frame's view of its cuts).
+    pub(crate) fn held(&self, hold: CutHold) -> Self {
+        Self {
+            hold: Some(Box::new(hold)),
+            ..self.clone()
+        }
+    }
+
+    /// True when the exact motion, as held, is constant over [a, b]; `None` for a path
+    /// without one.
+    pub(crate) fn exact_static_within(&self, a: f64, b: f64) -> Option<bool> {
+        let transform = &self.chain.as_ref()?.transform;
+        Some(match &self.hold {
+            Some(h) => h.is_static_within(transform, a, b),
+            None => transform.is_static_within(a, b),
+        })
     }
 
     /// The first jump of the exact motion in (open, close], where the shutter
@@ -436,22 +462,26 @@ impl CameraPath {
     }
 
     /// The camera at time `t`: the scheme's matrix (the chain's, held outside the keys,
-    /// for a path of [`CameraPath::from_animated`]) and fov lerped in s.
+    /// for a path of [`CameraPath::from_animated`], and held around a frame's cuts by
+    /// [`crate::scene::CameraDesc::frame_path`]) and fov lerped in s.
     pub fn sample(&self, t: f64) -> CameraSample {
-        let keyed = self.keyed_sample(t);
-        match &self.chain {
-            None => keyed,
-            Some(c) => {
-                let held = if t.is_nan() {
-                    self.start_time()
-                } else {
-                    t.clamp(self.start_time(), self.end_time())
-                };
-                CameraSample {
-                    world_from_camera: c.world_from_camera(held),
-                    fov_deg: keyed.fov_deg,
-                }
-            }
+        let Some(c) = &self.chain else {
+            return self.keyed_sample(t);
+        };
+        if let Some((time, m)) = self.hold.as_ref().and_then(|h| h.at(t)) {
+            return CameraSample {
+                world_from_camera: m,
+                fov_deg: self.keyed_sample(time).fov_deg,
+            };
+        }
+        let held = if t.is_nan() {
+            self.start_time()
+        } else {
+            t.clamp(self.start_time(), self.end_time())
+        };
+        CameraSample {
+            world_from_camera: c.world_from_camera(held),
+            fov_deg: self.keyed_sample(t).fov_deg,
         }
     }
 

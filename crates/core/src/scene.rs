@@ -2,11 +2,13 @@
 //! file (TOML). Parsing lands in this module; the types are the contract the renderer
 //! consumes.
 
+use std::borrow::Cow;
 use std::path::PathBuf;
 use std::sync::Arc;
 
 use glam::{DMat4, DVec3};
 
+use crate::cut::{frame_cuts, CutHold, FrameCuts, HeldCut};
 use crate::error::PathError;
 use crate::film::FilmClock;
 use crate::path::CameraPath;
@@ -54,6 +56,10 @@ pub struct CameraDesc {
     pub max_error_px: f64,
     /// The rolling shutter ([`RollingShutter::GLOBAL`] for a global shutter).
     pub rolling: RollingShutter,
+    /// The frame's own time f/fps ([`FilmClock::time`]) when the shutter is a film
+    /// frame's, `None` for an explicit `camera.shutter`: a camera cut on it belongs to
+    /// this frame ([`crate::cut`]).
+    pub frame_time: Option<f64>,
 }
 
 /// The error budget of `TableSize::Auto` when a scene file gives none, pixels.
@@ -71,16 +77,64 @@ impl CameraDesc {
             lookup,
             max_error_px: DEFAULT_MAX_ERROR_PX,
             rolling: RollingShutter::GLOBAL,
+            frame_time: None,
         }
     }
 
-    /// The origin of render (camera-world) space: the eye at mid-shutter, ½(open + close).
-    /// Scenes and cameras of one frame are placed relative to it (pbrt-v4's camera-world
-    /// space), so that f32 coordinates are finest where the camera looks from.
+    /// The origin of render (camera-world) space: the eye at mid-shutter, ½(open + close),
+    /// as the frame sees it ([`CameraDesc::frame_path`]; the path itself where the
+    /// frame is refused). Scenes and cameras of one frame are placed relative to it
+    /// (pbrt-v4's camera-world space), so that f32 coordinates are finest where the
+    /// camera looks from.
     #[must_use]
     pub fn render_origin(&self) -> DVec3 {
         let mid = 0.5 * (self.shutter.open + self.shutter.close);
-        self.path.sample(mid).world_from_camera.w_axis.truncate()
+        let path = self.frame_path().unwrap_or(Cow::Borrowed(&self.path));
+        path.sample(mid).world_from_camera.w_axis.truncate()
+    }
+
+    /// The cuts of the exact motion in this shutter, sorted by [`crate::cut`]'s rules.
+    fn cuts(&self) -> Result<FrameCuts, PathError> {
+        match self.path.chain() {
+            None => Ok(FrameCuts::default()),
+            Some(c) => frame_cuts(
+                &c.jumps,
+                self.shutter.open,
+                self.shutter.close,
+                self.frame_time,
+            ),
+        }
+    }
+
+    /// The path as this frame's shutter sees it: the path itself, or, when a camera cut
+    /// lies at the shutter's opening, on the frame's time or at its close
+    /// ([`crate::cut`]), the path with the camera held still from the opening to that
+    /// cut (the pose after it) or from it to the close (the pose before it). Tables,
+    /// their sizing and bound, and the render origin all sample this path.
+    ///
+    /// # Errors
+    /// [`PathError::CameraJumpInShutter`] for a cut strictly inside the shutter on none
+    /// of those times.
+    pub fn frame_path(&self) -> Result<Cow<'_, CameraPath>, PathError> {
+        let cuts = self.cuts()?;
+        let (open, close) = (self.shutter.open, self.shutter.close);
+        Ok(match self.path.chain() {
+            Some(c) => match CutHold::new(c, &cuts, open, close) {
+                Some(hold) => Cow::Owned(self.path.held(hold)),
+                None => Cow::Borrowed(&self.path),
+            },
+            None => Cow::Borrowed(&self.path),
+        })
+    }
+
+    /// The camera cuts that this frame renders by holding the camera
+    /// ([`CameraDesc::frame_path`]), in time order: what a renderer tells its user once
+    /// a frame (each [`HeldCut`] displays as the notice).
+    ///
+    /// # Errors
+    /// As [`CameraDesc::frame_path`].
+    pub fn held_cuts(&self) -> Result<Vec<HeldCut>, PathError> {
+        Ok(self.cuts()?.held)
     }
 
     /// How rays of a `width` × `height` frame get their camera: the table policy.
@@ -94,24 +148,20 @@ impl CameraDesc {
     /// - `TableSize::Auto` takes the fewest entries whose bound
     ///   ([`CameraTable::auto`]) meets `max_error_px` at this frame size.
     ///
-    /// - A path with an exact motion ([`CameraPath::chain`]) refuses a jump inside the
-    ///   shutter and `lookup = exact` when it moves (no scheme re-evaluates the chain).
+    /// - A path with an exact motion ([`CameraPath::chain`]) is sampled as the frame sees
+    ///   it ([`CameraDesc::frame_path`]: held around a cut at the shutter's edges or on
+    ///   the frame's time), refuses any other jump inside the shutter, and refuses
+    ///   `lookup = exact` when it moves (no scheme re-evaluates the chain).
     ///
     /// # Errors
     /// [`PathError::EmptyFrame`] for a zero-sized frame, [`PathError::EmptyTable`] for a
     /// fixed size of 0 entries; [`PathError::CameraJumpInShutter`] for a jump of the
-    /// exact motion in (open, close]; [`PathError::ExactChain`] for `lookup = exact` on a
-    /// moving exact motion; the errors of [`CameraTable::auto`].
+    /// exact motion in (open, close] that [`CameraDesc::frame_path`] refuses;
+    /// [`PathError::ExactChain`] for `lookup = exact` on a moving exact motion; the
+    /// errors of [`CameraTable::auto`].
     pub fn frame_table(&self, width: u32, height: u32) -> Result<FrameTable, PathError> {
         let shutter = (self.shutter.open, self.shutter.close);
-        if let Some((time, sampler)) = self.path.jump_in(shutter.0, shutter.1) {
-            return Err(PathError::CameraJumpInShutter {
-                sampler: sampler.clone(),
-                time: *time,
-                open: shutter.0,
-                close: shutter.1,
-            });
-        }
+        let path = self.frame_path()?;
         if let Some(c) = self.path.chain() {
             if self.lookup == Lookup::Exact && !self.path.is_static() {
                 return Err(PathError::ExactChain {
@@ -120,7 +170,7 @@ impl CameraDesc {
             }
         }
         self.table_policy(
-            &self.path,
+            path.as_ref(),
             shutter,
             self.path.is_static(),
             width,
@@ -132,8 +182,7 @@ impl CameraDesc {
                     max_error_px: self.max_error_px,
                 };
                 let (open, close) = (self.shutter.open, self.shutter.close);
-                let (table, bound) =
-                    CameraTable::auto(&self.path, open, close, self.lookup, budget)?;
+                let (table, bound) = CameraTable::auto(&path, open, close, self.lookup, budget)?;
                 Ok((table, bound.max_error_px))
             },
         )

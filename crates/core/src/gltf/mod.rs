@@ -140,3 +140,5 @@ pub fn read_gltf(file: &Path, camera_node: Option<&str>) -> Result<GltfShot, Glt
 mod tests;
 #[cfg(test)]
 mod tests_anim;
+#[cfg(test)]
+mod tests_cut;

@@ -258,11 +258,7 @@ fn film_interval<K>(
     clock: &FilmClock,
     keys: &[Key],
 ) -> Result<(f64, f64), Located> {
-    let frame = c
-        .frame
-        .as_ref()
-        .map_or(clock.frame_at(keys[0].time), |f| *f.get_ref());
-    clock.interval(frame).map_err(|e| {
+    clock.interval(film_frame(c, clock, keys)).map_err(|e| {
         let span = c
             .frame
             .as_ref()
@@ -270,6 +266,13 @@ fn film_interval<K>(
             .map_or(0..0, |f| f.span());
         Located::new(span, format!("`camera.frame`: {e}"))
     })
+}
+
+/// The frame a film shutter exposes: `camera.frame`, or the frame at the first key.
+fn film_frame<K>(c: &RawCamera<K>, clock: &FilmClock, keys: &[Key]) -> f64 {
+    c.frame
+        .as_ref()
+        .map_or(clock.frame_at(keys[0].time), |f| *f.get_ref())
 }
 
 /// `camera.rolling_shutter = { readout = r, direction = "top-down" | "bottom-up" }`,
@@ -332,9 +335,12 @@ pub(super) fn camera_with_keys<K>(
     let rolling = rolling(c.rolling_shutter.as_ref())?;
     let keys = keys()?;
     let clock = film_clock(c)?;
-    let (open, close) = match (&c.fps, &clock) {
-        (Some(_), Some(clock)) => film_interval(c, clock, &keys)?,
-        _ => shutter_interval(c.shutter.as_ref(), &keys)?,
+    let ((open, close), frame_time) = match (&c.fps, &clock) {
+        (Some(_), Some(clock)) => (
+            film_interval(c, clock, &keys)?,
+            Some(clock.time(film_frame(c, clock, &keys))),
+        ),
+        _ => (shutter_interval(c.shutter.as_ref(), &keys)?, None),
     };
     let path = match chain {
         Some(chain) if scheme == Scheme::TrsSlerp => CameraPath::from_animated(keys, chain.clone()),
@@ -348,6 +354,7 @@ pub(super) fn camera_with_keys<K>(
         lookup,
         max_error_px,
         rolling,
+        frame_time,
     };
     Ok((desc, clock))
 }

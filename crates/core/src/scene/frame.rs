@@ -33,7 +33,8 @@ pub fn frame_seed(seed: u32, frame: u32) -> u32 {
 
 impl SceneDesc {
     /// Frame `frame` of the shot: the same scene with the camera's shutter
-    /// [`FilmClock::interval`]`(frame)` (warp and rolling shutter kept) and the seed
+    /// [`FilmClock::interval`]`(frame)` (warp and rolling shutter kept), the frame's time
+    /// [`FilmClock::time`]`(frame)` (where its camera cuts belong), and the seed
     /// [`frame_seed`]`(image.seed, frame)`. Tables and the render origin follow from the
     /// shutter, so the renderer sizes every table for this frame's interval alone.
     ///
@@ -47,6 +48,7 @@ impl SceneDesc {
         let mut out = self.clone();
         out.camera.shutter.open = open;
         out.camera.shutter.close = close;
+        out.camera.frame_time = Some(clock.time(f64::from(frame)));
         out.image.seed = frame_seed(self.image.seed, frame);
         Ok(out)
     }

@@ -282,9 +282,9 @@ pub(crate) fn static_within(path: &CameraPath, open: f64, close: f64) -> bool {
     if path.is_static() {
         return true;
     }
-    if let Some(c) = path.chain() {
+    if let Some(is_static) = path.exact_static_within(open, close) {
         // Equal samples at the keys say nothing between them (a cubic's tangents).
-        return c.transform.is_static_within(open, close);
+        return is_static;
     }
     let (a, b) = key_range(path, open, close);
     let first = path.sample(path.keys()[a].time);
