@@ -163,6 +163,9 @@ fn render(a: RenderArgs) -> Result<()> {
     let settings = desc.image;
     let camera =
         FrameCamera::new(&desc.camera, settings.width, settings.height).map_err(render_error)?;
+    for cut in desc.camera.held_cuts().unwrap_or_default() {
+        eprintln!("notice: {cut}");
+    }
     let job = RenderJob::new(&scene, &camera, &settings).map_err(render_error)?;
     let device = Device::open(a.overrides.device(), desc.is_lit())?;
     let start = Instant::now();
@@ -221,9 +224,14 @@ fn compare(a: CompareArgs) -> Result<()> {
 
 fn path(a: PathArgs) -> Result<()> {
     let camera = load_camera(&a.scene).map_err(bad)?;
+    // The motion the scene's shutter renders: held around a camera cut at its edges
+    // (`CameraDesc::frame_path`), the path itself where that frame is refused.
+    let held = camera
+        .frame_path()
+        .map_or_else(|_| camera.path.clone(), std::borrow::Cow::into_owned);
     let path = match a.scheme {
-        Some(s) => with_scheme(&camera.path, s)?,
-        None => camera.path,
+        Some(s) => with_scheme(&held, s)?,
+        None => held,
     };
     let times = match a.times {
         Some(t) => t,

@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::Result;
+use shutter_core::cut::HeldCut;
 use shutter_core::scene::SceneDesc;
 use shutter_render::{write_image, FrameCamera, RenderJob, ShotGeometry};
 
@@ -73,16 +74,22 @@ fn render_all(
             bar.set_length(total * frames);
             bar.set_position(total * i as u64 + done);
         };
-        let line = render_frame(desc, *f, out, device, &mut geometry, &mut progress)
+        let (line, notices) = render_frame(desc, *f, out, device, &mut geometry, &mut progress)
             .map_err(|e| in_frame(*f, e))?;
-        bar.suspend(|| eprintln!("frame {f}: {line}"));
+        bar.suspend(|| {
+            for n in notices {
+                eprintln!("notice: frame {f}: {n}");
+            }
+            eprintln!("frame {f}: {line}");
+        });
     }
     bar.finish_and_clear();
     Ok(())
 }
 
 /// Frame `frame` of `desc` written to `out`, its scene made from `geometry` (what the
-/// frames before it read and built); its closing line.
+/// frames before it read and built); its closing line and the camera cuts it rendered
+/// by holding the camera (`CameraDesc::held_cuts`, one notice each).
 fn render_frame(
     desc: &SceneDesc,
     frame: u32,
@@ -90,23 +97,26 @@ fn render_frame(
     device: &Device,
     geometry: &mut ShotGeometry,
     progress: &mut dyn FnMut(u64, u64),
-) -> Result<String> {
+) -> Result<(String, Vec<HeldCut>)> {
     let at = desc.at_frame(frame).map_err(bad)?;
     let t0 = Instant::now();
     let scene = geometry.scene(&at).map_err(render_error)?;
     let (w, h) = (at.image.width, at.image.height);
     let camera = FrameCamera::new(&at.camera, w, h).map_err(render_error)?;
+    // The frame's table was made, so its cuts are known to be at its edges.
+    let cuts = at.camera.held_cuts().unwrap_or_default();
     let job = RenderJob::new(&scene, &camera, &at.image).map_err(render_error)?;
     let setup = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
     let image = device.render_with(&job, progress)?;
     let seconds = t1.elapsed().as_secs_f64();
     write_image(&image, out).map_err(render_error)?;
-    Ok(format!(
+    let line = format!(
         "{}; scene and tables in {setup:.3} s (trees {:.3} s)",
         wrote_line(out, &at, &camera, seconds, device),
         scene.build_time().as_secs_f64()
-    ))
+    );
+    Ok((line, cuts))
 }
 
 /// `e` with the frame's number in front, bad input kept bad (exit 2).
