@@ -490,23 +490,127 @@ fn a_step_camera_cuts_between_frames_and_refuses_a_cut_inside_one() {
     assert!(!d.join("f_3.png").exists(), "frame 3 was written");
 }
 
+/// Frames 1 and 2 of `scene` (48×32, 2 spp) on the CPU reference or lavapipe, into `d`;
+/// their files and stderr, the run asserted to exit 0.
+fn frames_1_2(d: &Path, scene: &Path, cpu: bool) -> ([Vec<u8>; 2], String) {
+    let stem = scene.file_stem().unwrap().to_str().unwrap();
+    let o = d.join(format!("{stem}-{cpu}-#.exr"));
+    let (s, o) = (scene.display().to_string(), o.display().to_string());
+    let mut args = vec!["render", &s, "--frames", "1-2", "--size", "48x32"];
+    args.extend(["--spp", "2", "-o", &o, "--overwrite"]);
+    args.extend(if cpu {
+        &["--cpu"][..]
+    } else {
+        &["--device", "gpu"][..]
+    });
+    let r = run(&args);
+    let e = stderr(&r);
+    assert!(r.status.success(), "{stem}: {e}");
+    assert!(
+        !e.contains("no Vulkan adapter"),
+        "the GPU half needs an adapter: {e}"
+    );
+    let read = |f: u32| std::fs::read(d.join(format!("{stem}-{cpu}-{f}.exr"))).unwrap();
+    ([read(1), read(2)], e)
+}
+
+/// The notice of a cut at `time` on the frame's time of frame `frame`.
+fn cut_notice(frame: u32, time: f32) -> String {
+    format!(
+        "notice: frame {frame}: the camera cut at t = {time} s (animations[0].samplers[0]) is on the frame's time: \
+         the frame sees the camera after the cut, held still from the opening until the cut\n"
+    )
+}
+
+/// Blender's camera cut: a constant-interpolation camera keyed on whole frame 2, at
+/// f32(2/24) (2.5e-9 s after 2/24, the middle of frame 2's centred shutter): frames 1-2
+/// render (exit 0); frame 2 is the still camera at the post-cut pose (1, 0.5, 4) and
+/// frame 1 the still camera at the pre-cut pose (0.5, 0.5, 4), rendered alike (the same
+/// frames, size, samples and seed), bit for bit on the CPU reference and on lavapipe,
+/// and frame 2 is not the pre-cut render; one notice, for frame 2, names the cut.
+#[test]
+fn a_camera_cut_on_a_whole_frame_shows_the_camera_after_it() {
+    let d = dir("whole-frame-cut");
+    let cut = d.join("cut.glb");
+    let times = [0.0, 2.0 / 24.0, 4.5 / 24.0];
+    std::fs::write(&cut, step_camera_glb(&times)).unwrap();
+    for (x, name) in [(0.5, "pre"), (1.0, "post")] {
+        std::fs::write(d.join(format!("{name}.glb")), camera_glb(x, None)).unwrap();
+    }
+    for cpu in [true, false] {
+        let ([one, two], e) = frames_1_2(&d, &cut, cpu);
+        let ([pre, _], _) = frames_1_2(&d, &d.join("pre.glb"), cpu);
+        let ([_, post], _) = frames_1_2(&d, &d.join("post.glb"), cpu);
+        assert!(
+            two == post,
+            "cpu = {cpu}: frame 2 is not the camera after the cut"
+        );
+        assert!(
+            one == pre,
+            "cpu = {cpu}: frame 1 is not the camera before the cut"
+        );
+        assert!(two != pre, "cpu = {cpu}: the cut is not seen");
+        assert_eq!(e.matches(&cut_notice(2, times[1])).count(), 1, "{e}");
+        assert_eq!(e.matches("notice: frame").count(), 1, "{e}");
+    }
+}
+
+/// The case the README used to send away: a cut keyed on frame 1 under a shutter that
+/// opens at the frame (`shutter_position = "start"`), at f32(1/24), 1.2e-9 s after the
+/// opening 1/24: frame 1 renders as the still camera after the cut with that shutter,
+/// bit for bit on the CPU reference, with one notice; frame 2 is that still camera too.
+#[test]
+fn a_cut_a_hair_after_a_start_shutter_opens_renders() {
+    let d = dir("start-cut");
+    let times = [0.0, 1.0 / 24.0, 4.5 / 24.0];
+    std::fs::write(d.join("cut.glb"), step_camera_glb(&times)).unwrap();
+    std::fs::write(d.join("post.glb"), camera_glb(1.0, None)).unwrap();
+    for name in ["cut", "post"] {
+        std::fs::write(
+            d.join(format!("{name}.toml")),
+            format!(
+                "[gltf]\npath = \"{name}.glb\"\n[camera]\nfps = 24\nshutter_position = \"start\"\n"
+            ),
+        )
+        .unwrap();
+    }
+    let (cut, e) = frames_1_2(&d, &d.join("cut.toml"), true);
+    let (post, _) = frames_1_2(&d, &d.join("post.toml"), true);
+    assert!(cut == post, "frames 1-2 are not the camera after the cut");
+    assert_eq!(e.matches(&cut_notice(1, times[1])).count(), 1, "{e}");
+    assert_eq!(e.matches("notice: frame").count(), 1, "{e}");
+}
+
 /// A glb whose camera steps through x = 0.5, 1, 1.5 at `times` (STEP translation keys)
 /// before the emissive background quad.
 fn step_camera_glb(times: &[f32; 3]) -> Vec<u8> {
+    camera_glb(0.5, Some(times))
+}
+
+/// The emissive background quad and a camera at (x, 0.5, 4), stepping through x = 0.5,
+/// 1, 1.5 at `step` (STEP translation keys) when given, else still.
+fn camera_glb(x: f32, step: Option<&[f32; 3]>) -> Vec<u8> {
     let mut w = GltfWriter::new();
     let pos = w.floats(&QUAD, "VEC3", 3);
     let idx = w.indices(&QUAD_INDICES);
-    let t = w.floats(times, "SCALAR", 1);
-    let cam = w.floats(&[0.5, 0.5, 4.0, 1.0, 0.5, 4.0, 1.5, 0.5, 4.0], "VEC3", 3);
+    let animations = match step {
+        Some(times) => {
+            let t = w.floats(times, "SCALAR", 1);
+            let cam = w.floats(&[0.5, 0.5, 4.0, 1.0, 0.5, 4.0, 1.5, 0.5, 4.0], "VEC3", 3);
+            format!(
+                ", \"animations\": [{{\"samplers\": [{{\"input\": {t}, \"output\": {cam}, \"interpolation\": \"STEP\"}}], \
+                 \"channels\": [{{\"sampler\": 0, \"target\": {{\"node\": 1, \"path\": \"translation\"}}}}]}}]"
+            )
+        }
+        None => String::new(),
+    };
     let members = format!(
         "\"scenes\": [{{\"nodes\": [0, 1]}}], \
          \"nodes\": [{{\"mesh\": 0, \"translation\": [-1.5, -1.5, -1.0], \"scale\": [4.0, 4.0, 4.0]}}, \
-           {{\"name\": \"Cam\", \"camera\": 0, \"translation\": [0.5, 0.5, 4.0]}}], \
+           {{\"name\": \"Cam\", \"camera\": 0, \"translation\": [{x:?}, 0.5, 4.0]}}], \
          \"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {pos}}}, \"indices\": {idx}, \"material\": 0}}]}}], \
          \"materials\": [{{\"emissiveFactor\": [1.0, 0.75, 0.5], \"doubleSided\": true}}], \
-         \"cameras\": [{{\"type\": \"perspective\", \"perspective\": {{\"yfov\": {YFOV:?}, \"aspectRatio\": 1.5, \"znear\": 0.1}}}}], \
-         \"animations\": [{{\"samplers\": [{{\"input\": {t}, \"output\": {cam}, \"interpolation\": \"STEP\"}}], \
-           \"channels\": [{{\"sampler\": 0, \"target\": {{\"node\": 1, \"path\": \"translation\"}}}}]}}]"
+         \"cameras\": [{{\"type\": \"perspective\", \"perspective\": {{\"yfov\": {YFOV:?}, \"aspectRatio\": 1.5, \"znear\": 0.1}}}}]{animations}"
     );
     w.glb(&members)
 }
