@@ -581,6 +581,38 @@ fn a_cut_a_hair_after_a_start_shutter_opens_renders() {
     assert_eq!(e.matches("notice: frame").count(), 1, "{e}");
 }
 
+/// `shutter path` samples the camera as the scene's frame renders it: with
+/// `camera.frame = 2` (centred, [1.75/24, 2.25/24]) and the cut keyed at f32(2/24), the
+/// camera at 1.9/24, between the opening and the cut, is the post-cut (1, 0.5, 4), held;
+/// before the shutter, at 1.5/24, it is still the pre-cut (0.5, 0.5, 4).
+#[test]
+fn path_samples_the_held_camera_of_the_frame() {
+    let d = dir("path-cut");
+    std::fs::write(
+        d.join("cut.glb"),
+        step_camera_glb(&[0.0, 2.0 / 24.0, 4.5 / 24.0]),
+    )
+    .unwrap();
+    let toml = d.join("cut.toml");
+    std::fs::write(&toml, "[gltf]\npath = \"cut.glb\"\n[camera]\nframe = 2\n").unwrap();
+    let times = format!("{:?},{:?}", 1.5 / 24.0, 1.9 / 24.0);
+    let r = run(&[
+        "path",
+        &toml.display().to_string(),
+        "--times",
+        &times,
+        "--json",
+    ]);
+    assert!(r.status.success(), "{}", stderr(&r));
+    let json: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    for (i, x) in [0.5, 1.0].into_iter().enumerate() {
+        let got = json["samples"][i]["camera_to_world"][0][3]
+            .as_f64()
+            .unwrap();
+        assert_eq!(got, x, "sample {i}");
+    }
+}
+
 /// A glb whose camera steps through x = 0.5, 1, 1.5 at `times` (STEP translation keys)
 /// before the emissive background quad.
 fn step_camera_glb(times: &[f32; 3]) -> Vec<u8> {
