@@ -54,9 +54,9 @@ pub struct HeldCut {
     pub place: CutPlace,
 }
 
-/// The notice, e.g. "the camera cut at t = 1.0416666 s (animations[0].samplers[1]) is on
+/// The notice, e.g. `the camera cut at t = 1.0416666 s (animations[0].samplers[1]) is on
 /// the frame's time: the frame sees the camera after the cut, held still from the
-/// opening until the cut" (the time printed as the f32 the file keys).
+/// opening until the cut` (the time printed as the f32 the file keys).
 impl fmt::Display for HeldCut {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(

@@ -29,8 +29,9 @@ pub enum PathError {
         /// The first jump time inside the shutter.
         time: f64,
     },
-    /// A glTF camera's `STEP` sampler changes the camera's pose inside the shutter: one
-    /// table would blend across the cut (a cut belongs between frames).
+    /// A glTF camera's `STEP` sampler changes the camera's pose inside the shutter, on
+    /// none of the times a frame holds a cut at (its opening, its own time, its close:
+    /// [`crate::cut`]): one table would blend across the cut.
     #[error("{sampler} makes the camera jump at t = {time} s, inside the shutter [{open}, {close}]: a cut belongs between frames (key it outside every frame's shutter)")]
     CameraJumpInShutter {
         /// The sampler, e.g. `animations[0].samplers[1]`.
