@@ -34,9 +34,22 @@ fn row_fraction(y: u32, w: f32) -> f32 {
     return f32(k) * camera.row_delay + camera.exposure * w;
 }
 
+// Entry e's matrix, last row (0, 0, 0, 1) (layout.rs CameraEntry::matrix).
+fn entry_matrix(e: CameraEntry) -> mat4x4<f32> {
+    return mat4x4<f32>(
+        vec4<f32>(e.packed0.xyz, 0.0),
+        vec4<f32>(e.packed0.w, e.packed1.xy, 0.0),
+        vec4<f32>(e.packed1.zw, e.packed2.x, 0.0),
+        vec4<f32>(e.packed2.yzw, 1.0),
+    );
+}
+
 fn table_entry(i: u32) -> CameraSample {
-    let e = camera_entries[i];
-    return CameraSample(e.world_from_camera, e.fov_deg);
+    var fov = camera.fov_deg;
+    if CAMERA_FOV_VARIES != 0u {
+        fov = camera_fovs[i];
+    }
+    return CameraSample(entry_matrix(camera_entries[i]), fov);
 }
 
 // nearest: i = floor(x·(N−1) + ½).
@@ -46,21 +59,28 @@ fn lookup_nearest(x: f32) -> CameraSample {
     return table_entry(i);
 }
 
-// linear: i0 = min(floor(x·(N−1)), N−2), w = x·(N−1) − i0; a·(1−w) + b·w element-wise.
+// linear: i0 = min(floor(x·(N−1)), N−2), w = x·(N−1) − i0; a·(1−w) + b·w element-wise,
+// on the packed entries (the twelve floats a ray uses). No branch for N = 1: then x·0 = 0,
+// i0 = 0, w = 0 and b = a, and a·1 + a·0 = a exactly (the twin returns entry 0).
 fn lookup_linear(x: f32) -> CameraSample {
     let n = camera.entry_count;
-    if n == 1u {
-        return table_entry(0u);
-    }
     let f = x * f32(n - 1u);
-    let i0 = min(u32(floor(f)), n - 2u);
+    let i0 = min(u32(floor(f)), max(n, 2u) - 2u);
     let w = f - f32(i0);
     let a = camera_entries[i0];
-    let b = camera_entries[i0 + 1u];
-    return CameraSample(
-        a.world_from_camera * (1.0 - w) + b.world_from_camera * w,
-        a.fov_deg * (1.0 - w) + b.fov_deg * w,
+    let b = camera_entries[min(i0 + 1u, n - 1u)];
+    var fa = camera.fov_deg;
+    var fb = camera.fov_deg;
+    if CAMERA_FOV_VARIES != 0u {
+        fa = camera_fovs[i0];
+        fb = camera_fovs[min(i0 + 1u, n - 1u)];
+    }
+    let blend = CameraEntry(
+        a.packed0 * (1.0 - w) + b.packed0 * w,
+        a.packed1 * (1.0 - w) + b.packed1 * w,
+        a.packed2 * (1.0 - w) + b.packed2 * w,
     );
+    return CameraSample(entry_matrix(blend), fa * (1.0 - w) + fb * w);
 }
 
 // The key segment holding t and the local parameter s (shutter-core CameraPath::segment).

@@ -15,6 +15,8 @@ override TRACE_WORKGROUP: u32 = 64u;
 // The host keeps FrameParams.mode and CameraParams.lookup equal to them.
 override RENDER_MODE: u32 = 0u;
 override CAMERA_LOOKUP: u32 = 0u;
+// 1: the table's entries differ in fov (camera_fovs); 0: every entry has camera.fov_deg.
+override CAMERA_FOV_VARIES: u32 = 1u;
 // Which lights the scene has, set per pipeline by the host: bit 0 area lights
 // (FrameParams.light_count > 0), bit 1 the sun (FrameParams.sun_enabled ≠ 0).
 override SCENE_LIGHTS: u32 = 3u;
@@ -143,16 +145,17 @@ struct CameraParams {
     exposure: f32,
     // 1: the bottom image row is sensor row 0.
     rows_bottom_up: u32,
-    _pad0: u32,
+    // The table's fov (degrees) when every entry has it (CAMERA_FOV_VARIES = 0).
+    fov_deg: f32,
 }
 
-// Table entry i at x_i = i / (N − 1) of the shutter.
+// Table entry i at x_i = i / (N − 1) of the shutter: the camera-to-world's columns c0..c3,
+// xyz only (its last row enters nothing a ray uses): [c0.xyz c1.x] [c1.yz c2.xy] [c2.z c3.xyz]
+// (layout.rs CameraEntry; camera.wgsl entry_matrix).
 struct CameraEntry {
-    world_from_camera: mat4x4<f32>,
-    fov_deg: f32,
-    _pad0: f32,
-    _pad1: f32,
-    _pad2: f32,
+    packed0: vec4<f32>,
+    packed1: vec4<f32>,
+    packed2: vec4<f32>,
 }
 
 // A key of the exact in-shader evaluation. `m` holds, by scheme:
@@ -256,6 +259,8 @@ const TLAS_STATIC: u32 = 0xfffffffeu;
 @group(1) @binding(1) var<uniform> camera: CameraParams;
 @group(1) @binding(2) var<storage, read> camera_entries: array<CameraEntry>;
 @group(1) @binding(3) var<storage, read> camera_keys: array<ExactKey>;
+// Entry i's fov (degrees), read only when CAMERA_FOV_VARIES.
+@group(1) @binding(4) var<storage, read> camera_fovs: array<f32>;
 // Pass: one dispatch (dynamic offset into the pass table) and the tile's accumulators.
 @group(2) @binding(0) var<uniform> pass_params: PassParams;
 // rgb: sum of samples; w: distance of sample 0's hit (NO_HIT_DISTANCE on a miss).

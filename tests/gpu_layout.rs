@@ -170,8 +170,8 @@ probe_struct!(triangle_layout, Triangle, [v0: "v3", material: "u", e1: "v3", _pa
 probe_struct!(material_layout, Material, [albedo: "v4", emission: "v4"]);
 probe_struct!(area_light_layout, AreaLight, [corner: "v3", area: "f", edge_u: "v4", edge_v: "v4", normal: "v4", emission: "v4"]);
 probe_struct!(frame_params_layout, FrameParams, [width: "u", height: "u", seed: "u", mode: "u", node_count: "u", light_count: "u", sun_enabled: "u", _pad0: "u", sky: "v4", sun_direction: "v4", sun_irradiance: "v4"]);
-probe_struct!(camera_params_layout, CameraParams, [lookup: "u", entry_count: "u", key_count: "u", warp: "u", warp_exponent: "f", open: "f", close: "f", aspect: "f", row_delay: "f", exposure: "f", rows_bottom_up: "u", _pad0: "u"]);
-probe_struct!(camera_entry_layout, CameraEntry, [world_from_camera: "m4", fov_deg: "f", _pad0: "f", _pad1: "f", _pad2: "f"]);
+probe_struct!(camera_params_layout, CameraParams, [lookup: "u", entry_count: "u", key_count: "u", warp: "u", warp_exponent: "f", open: "f", close: "f", aspect: "f", row_delay: "f", exposure: "f", rows_bottom_up: "u", fov_deg: "f"]);
+probe_struct!(camera_entry_layout, CameraEntry, [packed0: "v4", packed1: "v4", packed2: "v4"]);
 probe_struct!(exact_key_layout, ExactKey, [m: "m4", rotation: "v4", time: "f", fov_deg: "f", _pad0: "f", _pad1: "f"]);
 probe_struct!(pass_params_layout, PassParams, [tile_x: "u", tile_y: "u", tile_width: "u", tile_height: "u", sample_index: "u", sample_count: "u", _pad1: "u", _pad2: "u"]);
 probe_struct!(trace_ray_layout, TraceRay, [origin: "v3", tmax: "f", direction: "v3", any_hit: "u"]);

@@ -8,7 +8,7 @@ use gpu_common::*;
 use shutter_core::scene::TableSize;
 use shutter_core::{Lookup, Scheme};
 use shutter_render::layout::{TraceRay, MISS};
-use shutter_render::{FrameCamera, GpuRenderer, KernelOptions, Lighting, Material, Scene};
+use shutter_render::{FrameCamera, GpuRenderer, Image, KernelOptions, Lighting, Material, Scene};
 
 /// GPU and CPU agree on the primitive of ≥ 99.9% of primary rays, and per pixel
 /// (|Δ| ≤ 2e-3 + 1% for all but 0.5% of the pixels, set on lavapipe: the rest are
@@ -304,6 +304,58 @@ fn axis_aligned_camera() {
         "centre depth {}",
         gpu.depth[c]
     );
+}
+
+/// A zoom (fov 30° → 60°, the eye still): the table's entries differ in fov, so the
+/// kernel reads each entry's (`CAMERA_FOV_VARIES`), and its render agrees with the CPU
+/// reference under `nearest` and `linear`; a path of one fov reads none a ray. Against
+/// the closed form: the box's front face (half-width 1 at depth 5) spans 2·f/5 pixels at
+/// focal length f = (H/2)/tan(fov/2), so through the zoom it is no narrower than the 60°
+/// frame's and no wider than the 30° frame's.
+#[test]
+fn a_zoom_reads_each_entrys_fov() {
+    use shutter_render::twin::CameraTwin;
+    let eye = DVec3::new(0.0, 0.0, 6.0);
+    let zoom = vec![
+        key(0.0, eye, DVec3::ZERO, DVec3::Y, 30.0),
+        key(1.0, eye, DVec3::ZERO, DVec3::Y, 60.0),
+    ];
+    let extra = cuboid(DVec3::splat(-1.0), DVec3::splat(1.0));
+    let s = settings(48, 48, 4);
+    for lookup in [Lookup::Nearest, Lookup::Linear] {
+        let desc = camera_desc(Scheme::TrsSlerp, zoom.clone(), lookup, TableSize::Fixed(9));
+        let camera = FrameCamera::new(&desc, 48, 48).unwrap();
+        assert!(CameraTwin::new(&camera, camera.origin()).fov_varies());
+        let scene = lit_scene(&extra, camera.origin());
+        let gpu = render_gpu(&scene, &camera, &s);
+        let cpu = render_cpu(&scene, &camera, &s);
+        assert!(same_primitive_fraction(&gpu, &cpu) >= 0.999, "{lookup:?}");
+        assert_images_close(&format!("zoom-{lookup:?}"), &gpu, &cpu, 2e-3, 0.01, 0.005);
+        // Sample 0's hits on the box's front face (z = 1, at distances 5 to √26 from the
+        // eye; the floor and the wall lie farther) span between the two frames' widths.
+        let box_width = |img: &Image| -> usize {
+            let row = 24 * 48;
+            (0..48)
+                .filter(|&x| img.depth[row + x] < 26f32.sqrt() + 1e-3)
+                .count()
+        };
+        assert!((gpu.depth[24 * 48 + 24] - 5.0).abs() < 1e-3);
+        let half = |fov: f64| 24.0 / (fov.to_radians() * 0.5).tan() / 5.0;
+        let w = box_width(&gpu) as f64;
+        assert!(
+            w <= 2.0 * half(30.0) + 1.0 && w >= 2.0 * half(60.0) - 1.0,
+            "{lookup:?}: box {w} px wide, frames {} and {} px",
+            2.0 * half(60.0),
+            2.0 * half(30.0)
+        );
+    }
+    let still = vec![
+        key(0.0, eye, DVec3::ZERO, DVec3::Y, 40.0),
+        key(1.0, DVec3::new(0.5, 0.0, 6.0), DVec3::ZERO, DVec3::Y, 40.0),
+    ];
+    let desc = camera_desc(Scheme::TrsSlerp, still, Lookup::Linear, TableSize::Fixed(9));
+    let camera = FrameCamera::new(&desc, 48, 48).unwrap();
+    assert!(!CameraTwin::new(&camera, camera.origin()).fov_varies());
 }
 
 /// Rays that miss everything see exactly the sky, at infinite depth.

@@ -283,27 +283,51 @@ pub struct CameraParams {
     pub exposure: f32,
     /// Rolling shutter: 1 when the bottom row opens first, else 0.
     pub rows_bottom_up: u32,
-    /// Padding.
-    pub _pad0: u32,
+    /// The table's vertical fov in degrees when every entry has the same (the kernel
+    /// reads `camera_fovs` only when they differ: `CAMERA_FOV_VARIES`).
+    pub fov_deg: f32,
 }
 const _: () = assert!(size_of::<CameraParams>() == 48);
 
-/// A table entry (render space).
+/// A table entry (render space): the camera-to-render matrix's columns 0–3, xyz only,
+/// in three `vec4` (48 bytes, three reads a lookup where a whole `mat4x4` and the fov took
+/// five). The matrix's last row is not stored: a ray uses `M · (d, 0)`'s xyz and column
+/// 3's xyz, which no element of the last row enters; it reads back as (0, 0, 0, 1).
+/// Packing, c_j the columns: `[c0.x c0.y c0.z c1.x] [c1.y c1.z c2.x c2.y] [c2.z c3.x c3.y c3.z]`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct CameraEntry {
-    /// Column-major camera-to-render matrix.
-    pub world_from_camera: [[f32; 4]; 4],
-    /// Vertical fov, degrees.
-    pub fov_deg: f32,
-    /// Padding.
-    pub _pad0: f32,
-    /// Padding.
-    pub _pad1: f32,
-    /// Padding.
-    pub _pad2: f32,
+    /// c0.x, c0.y, c0.z, c1.x.
+    pub packed0: [f32; 4],
+    /// c1.y, c1.z, c2.x, c2.y.
+    pub packed1: [f32; 4],
+    /// c2.z, c3.x, c3.y, c3.z.
+    pub packed2: [f32; 4],
 }
-const _: () = assert!(size_of::<CameraEntry>() == 80);
+const _: () = assert!(size_of::<CameraEntry>() == 48);
+
+impl CameraEntry {
+    /// The entry of a column-major camera-to-render matrix (its last row dropped).
+    pub fn from_matrix(m: &[[f32; 4]; 4]) -> CameraEntry {
+        let [c0, c1, c2, c3] = m;
+        CameraEntry {
+            packed0: [c0[0], c0[1], c0[2], c1[0]],
+            packed1: [c1[1], c1[2], c2[0], c2[1]],
+            packed2: [c2[2], c3[0], c3[1], c3[2]],
+        }
+    }
+
+    /// The column-major matrix, last row (0, 0, 0, 1) (camera.wgsl `entry_matrix`).
+    pub fn matrix(&self) -> [[f32; 4]; 4] {
+        let (p0, p1, p2) = (self.packed0, self.packed1, self.packed2);
+        [
+            [p0[0], p0[1], p0[2], 0.0],
+            [p0[3], p1[0], p1[1], 0.0],
+            [p1[2], p1[3], p2[0], 0.0],
+            [p2[1], p2[2], p2[3], 1.0],
+        ]
+    }
+}
 
 /// A key of the exact evaluation (see `ExactKey` in common.wgsl for the encoding).
 #[repr(C)]
@@ -382,3 +406,35 @@ const _: () = assert!(size_of::<TraceHit>() == 16);
 
 /// obvhs `CwBvhNode` is 80 bytes, align 4; the shader reads it as 5 `vec4<u32>`.
 const _: () = assert!(size_of::<obvhs::cwbvh::node::CwBvhNode>() == 80);
+
+#[cfg(test)]
+mod tests {
+    use super::CameraEntry;
+    use glam::{Mat4, Quat, Vec3, Vec4};
+
+    /// An affine matrix survives the packing: its last row is (0, 0, 0, 1), and each of
+    /// the twelve floats lands where the doc (and camera.wgsl's `entry_matrix`) says.
+    #[test]
+    fn camera_entries_pack_twelve_floats() {
+        let m = Mat4::from_scale_rotation_translation(
+            Vec3::new(1.0, 2.0, 0.5),
+            Quat::from_axis_angle(Vec3::new(1.0, 2.0, 3.0).normalize(), 0.7),
+            Vec3::new(-3.0, 4.0, 1e5),
+        );
+        let e = CameraEntry::from_matrix(&m.to_cols_array_2d());
+        assert_eq!(Mat4::from_cols_array_2d(&e.matrix()), m);
+        let c = |j: usize| m.col(j);
+        assert_eq!(
+            Vec4::from_array(e.packed0),
+            Vec4::new(c(0).x, c(0).y, c(0).z, c(1).x)
+        );
+        assert_eq!(
+            Vec4::from_array(e.packed1),
+            Vec4::new(c(1).y, c(1).z, c(2).x, c(2).y)
+        );
+        assert_eq!(
+            Vec4::from_array(e.packed2),
+            Vec4::new(c(2).z, c(3).x, c(3).y, c(3).z)
+        );
+    }
+}

@@ -221,17 +221,19 @@ pub(crate) struct FrameGroup {
     camera: wgpu::Buffer,
     camera_entries: wgpu::Buffer,
     camera_keys: wgpu::Buffer,
+    camera_fovs: wgpu::Buffer,
 }
 
 impl FrameGroup {
     /// `@group(1)`.
     pub const GROUP: u32 = 1;
     /// (WGSL name, binding).
-    pub const BINDINGS: [Binding; 4] = [
+    pub const BINDINGS: [Binding; 5] = [
         ("frame", 0),
         ("camera", 1),
         ("camera_entries", 2),
         ("camera_keys", 3),
+        ("camera_fovs", 4),
     ];
 
     pub fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
@@ -244,6 +246,7 @@ impl FrameGroup {
                 uniform_entry(b[1].1, false, size_of_u64::<CameraParams>()),
                 storage_entry(b[2].1, true, size_of_u64::<CameraEntry>()),
                 storage_entry(b[3].1, true, size_of_u64::<ExactKey>()),
+                storage_entry(b[4].1, true, size_of_u64::<f32>()),
             ],
         )
     }
@@ -254,6 +257,7 @@ impl FrameGroup {
             camera: uniform_buffer(device, "camera", bytemuck::bytes_of(camera.params())),
             camera_entries: storage_buffer(device, "camera table", camera.entries()),
             camera_keys: storage_buffer(device, "camera keys", camera.keys()),
+            camera_fovs: storage_buffer(device, "camera fovs", camera.fovs()),
         }
     }
 
@@ -268,6 +272,7 @@ impl FrameGroup {
                 (b[1].1, self.camera.as_entire_binding()),
                 (b[2].1, self.camera_entries.as_entire_binding()),
                 (b[3].1, self.camera_keys.as_entire_binding()),
+                (b[4].1, self.camera_fovs.as_entire_binding()),
             ],
         )
     }

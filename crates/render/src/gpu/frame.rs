@@ -98,6 +98,7 @@ impl GpuRenderer {
         let key = PipelineKey {
             mode: job.mode(),
             lookup: camera.lookup(),
+            fov_varies: camera.fov_varies(),
             lights: LightSet {
                 area: !scene.lights.is_empty(),
                 sun: scene.sun.is_some(),

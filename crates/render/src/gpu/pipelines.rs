@@ -33,6 +33,9 @@ pub struct PipelineKey {
     pub mode: RenderMode,
     /// `CAMERA_LOOKUP`.
     pub lookup: CameraLookup,
+    /// `CAMERA_FOV_VARIES`: the camera table's entries differ in fov (false: the kernel
+    /// takes the one fov from `CameraParams` and reads none a ray).
+    pub fov_varies: bool,
     /// `SCENE_LIGHTS`.
     pub lights: LightSet,
     /// `SCENE_INSTANCES`: the scene has moving meshes (false: the kernel traverses the
@@ -70,6 +73,7 @@ impl PipelineKey {
     const TRACE: PipelineKey = PipelineKey {
         mode: RenderMode::Shade,
         lookup: CameraLookup::Nearest,
+        fov_varies: true,
         lights: LightSet::ALL,
         // The general kernel: a static scene's placeholder instance has an empty box.
         instances: true,
@@ -103,6 +107,7 @@ fn create_pipeline(
         ("TRACE_WORKGROUP", f64::from(TRACE_WORKGROUP)),
         ("RENDER_MODE", f64::from(key.mode as u32)),
         ("CAMERA_LOOKUP", f64::from(key.lookup as u32)),
+        ("CAMERA_FOV_VARIES", f64::from(u32::from(key.fov_varies))),
         ("SCENE_LIGHTS", f64::from(key.lights.bits())),
         ("SCENE_INSTANCES", f64::from(u32::from(key.instances))),
         ("SCENE_SINGLE_SIDED", f64::from(u32::from(key.single_sided))),

@@ -29,6 +29,8 @@ pub struct CameraTwin {
     lookup: CameraLookup,
     warp: WarpCode,
     entries: Vec<CameraEntry>,
+    /// Each entry's fov (the `camera_fovs` binding).
+    fovs: Vec<f32>,
     keys: Vec<ExactKey>,
 }
 
@@ -131,20 +133,23 @@ impl CameraTwin {
         let rolling = camera.rolling();
         let (warp, warp_exponent) = warp_code(shutter.warp);
         let lookup = lookup_code(camera);
-        let (entries, keys) = match camera.table() {
+        let (entries, fovs, keys) = match camera.table() {
             Some(table) => (
                 table
                     .entries()
                     .iter()
-                    .map(|e| CameraEntry {
-                        world_from_camera: relative(&e.world_from_camera, render_origin),
-                        fov_deg: e.fov_deg as f32,
-                        ..Default::default()
+                    .map(|e| {
+                        CameraEntry::from_matrix(&relative(&e.world_from_camera, render_origin))
                     })
                     .collect(),
+                table.entries().iter().map(|e| e.fov_deg as f32).collect(),
                 Vec::new(),
             ),
-            None => (Vec::new(), exact_keys(camera, lookup, render_origin)),
+            None => (
+                Vec::new(),
+                Vec::new(),
+                exact_keys(camera, lookup, render_origin),
+            ),
         };
         let (width, height) = camera.size();
         let params = CameraParams {
@@ -159,7 +164,7 @@ impl CameraTwin {
             row_delay: (rolling.readout / f64::from(height)) as f32,
             exposure: (1.0 - rolling.readout) as f32,
             rows_bottom_up: u32::from(rolling.direction == RowDirection::BottomUp),
-            _pad0: 0,
+            fov_deg: fovs.first().copied().unwrap_or(0.0),
         };
         CameraTwin {
             params,
@@ -167,6 +172,7 @@ impl CameraTwin {
             lookup,
             warp,
             entries,
+            fovs,
             keys,
         }
     }
@@ -184,6 +190,19 @@ impl CameraTwin {
     /// The table entries (empty for the exact evaluation).
     pub fn entries(&self) -> &[CameraEntry] {
         &self.entries
+    }
+
+    /// The table entries' fovs in degrees (empty for the exact evaluation).
+    pub fn fovs(&self) -> &[f32] {
+        &self.fovs
+    }
+
+    /// Whether the table's entries differ in fov (the `CAMERA_FOV_VARIES` constant:
+    /// otherwise the kernel takes `CameraParams::fov_deg` and reads no fov a ray).
+    pub fn fov_varies(&self) -> bool {
+        self.fovs
+            .iter()
+            .any(|f| f.to_bits() != self.params.fov_deg.to_bits())
     }
 
     /// The exact evaluation's keys (empty for a table).
@@ -236,8 +255,7 @@ impl CameraTwin {
     }
 
     fn entry(&self, i: usize) -> (Mat4, f32) {
-        let e = &self.entries[i];
-        (mat4(&e.world_from_camera), e.fov_deg)
+        (mat4(&self.entries[i].matrix()), self.fovs[i])
     }
 
     /// `camera_at` of camera.wgsl: warped fraction x, key time t (relative to open);
