@@ -146,6 +146,70 @@ pub(crate) fn write(md: &mut String, title: &str, names: &[&str], frames: &[Vec<
     }
 }
 
+/// Per-round differences of `x` from `base` by CPU time (ms), `None` where a frame's CPU
+/// time is unknown.
+fn cpu_differences(x: &[Frame], base: &[Frame]) -> Option<Vec<f64>> {
+    x.iter()
+        .zip(base)
+        .map(|(a, b)| Some(a.cpu_ms? - b.cpu_ms?))
+        .collect()
+}
+
+/// The lookup's cost alone, as a share of a lit frame: each mode's CPU time over the
+/// static camera's in the sky frames `alone` (per-round differences, their median and its
+/// sign-test interval), divided by the median CPU time of the static camera's lit frame
+/// (`lit[0]`). The lookup is the same instructions a camera ray in both frames, so this
+/// is its share of the lit frame, resolved far better than the lit frames' own ratios
+/// (whose spread is the whole frame's); a line per moving mode with the 3% verdict.
+pub(crate) fn write_alone(
+    md: &mut String,
+    names: &[&str],
+    alone: &[Vec<Frame>],
+    lit: &[Vec<Frame>],
+    lit_title: &str,
+) {
+    let lit_cpu: Option<Vec<f64>> = lit
+        .first()
+        .map_or(Some(Vec::new()), |f| f.iter().map(|f| f.cpu_ms).collect());
+    let Some(lit_cpu) = lit_cpu.filter(|c| !c.is_empty()) else {
+        return;
+    };
+    let lit_ms = Stat::of(&lit_cpu).median;
+    let _ = writeln!(
+        md,
+        "\nThe lookup alone, as a share of {lit_title} (static camera: {:.3} s CPU time, the median of its rounds), from the sky frames' per-round CPU-time differences from the static camera (the same lookup a camera ray in both frames):\n",
+        lit_ms * 1e-3
+    );
+    for (i, name) in names.iter().enumerate().skip(1) {
+        let Some(d) = cpu_differences(&alone[i], &alone[0]) else {
+            continue;
+        };
+        let Some(m) = MedianInterval::of(&d, 0.95) else {
+            continue;
+        };
+        let share = |ms: f64| 1.0 + ms / lit_ms;
+        let share_interval = MedianInterval {
+            lo: share(m.lo),
+            hi: share(m.hi),
+            coverage: m.coverage,
+        };
+        let p = |ms: f64| format!("{:+.1}%", 100.0 * ms / lit_ms);
+        let _ = writeln!(
+            md,
+            "- {name}: {:+.1} ms CPU time a frame (median of {} rounds; between {:+.1} and {:+.1} ms, {:.1}% confidence, sign test), {} of the lit frame (between {} and {}); 3% (goal 5): {}.",
+            Quartiles::of(&d).median,
+            d.len(),
+            m.lo,
+            m.hi,
+            100.0 * m.coverage,
+            p(Quartiles::of(&d).median),
+            p(m.lo),
+            p(m.hi),
+            verdict(&share_interval, 1.03)
+        );
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -163,6 +227,48 @@ mod tests {
         assert_eq!(verdict(&m(0.99, 1.02), 1.03), "within");
         assert_eq!(verdict(&m(1.04, 1.07), 1.03), "over");
         assert_eq!(verdict(&m(1.01, 1.05), 1.03), "not resolved");
+    }
+
+    /// Sky frames 2 ms dearer a round for one mode, 20 ms for another, against a lit
+    /// static frame of 100 ms: +2% (within) and +20% (over) of it.
+    #[test]
+    fn the_lookup_alone_is_a_share_of_the_lit_frame() {
+        let f = |cpu: f64| Frame {
+            wall_ms: cpu,
+            cpu_ms: Some(cpu),
+        };
+        let base: Vec<Frame> = (0..12).map(|k| f(10.0 + k as f64)).collect();
+        let cheap: Vec<Frame> = base.iter().map(|b| f(b.cpu_ms.unwrap() + 2.0)).collect();
+        let dear: Vec<Frame> = base.iter().map(|b| f(b.cpu_ms.unwrap() + 20.0)).collect();
+        let lit = vec![(0..12)
+            .map(|k| f(if k % 2 == 0 { 99.0 } else { 101.0 }))
+            .collect()];
+        let mut md = String::new();
+        write_alone(
+            &mut md,
+            &["static", "cheap", "dear"],
+            &[base, cheap, dear],
+            &lit,
+            "lit",
+        );
+        assert!(
+            md.contains("static camera: 0.101 s") || md.contains("static camera: 0.099 s"),
+            "{md}"
+        );
+        let line = |name: &str| {
+            md.lines()
+                .find(|l| l.starts_with(&format!("- {name}:")))
+                .unwrap()
+                .to_string()
+        };
+        assert!(
+            line("cheap").contains("+2.0 ms") && line("cheap").ends_with("within."),
+            "{md}"
+        );
+        assert!(
+            line("dear").contains("+20.0 ms") && line("dear").ends_with("over."),
+            "{md}"
+        );
     }
 
     #[test]

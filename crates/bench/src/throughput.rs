@@ -430,6 +430,7 @@ impl Setup<'_> {
         let settings = self.cfg.settings(PRIMARY_SPP);
         let box_title = format!("box scene, direct lighting, {w}×{h}×{PRIMARY_SPP} spp");
         let dragon_title = format!("dragon, primary rays only, {w}×{h}×{PRIMARY_SPP} spp");
+        let mut lit = Vec::new();
         for (title, scene, mode) in [
             (box_title, box_scene, RenderMode::Shade),
             (dragon_title, dragon, RenderMode::Primary),
@@ -438,7 +439,28 @@ impl Setup<'_> {
             let frames =
                 crate::lookup_rounds::measure(self.g, scene, &cameras, &settings, mode, rounds)?;
             crate::lookup_rounds::write(md, &title, &names, &frames);
+            if lit.is_empty() {
+                lit = frames;
+            }
         }
+        // The lookup alone: every camera ray misses the one triangle behind the eye, so
+        // the frames are short and the lookup's CPU time per frame is resolved to a few
+        // percent of itself in rounds that cost a tenth of a lit round.
+        let sky = crate::gpu::lookup_cost::sky_only_scene(self.eye)?;
+        let rounds = 4 * self.cfg.lookup_rounds;
+        let frames = crate::lookup_rounds::measure(
+            self.g,
+            &sky,
+            &cameras,
+            &settings,
+            RenderMode::Primary,
+            rounds,
+        )?;
+        let title = format!("sky only (every camera ray misses), {w}×{h}×{PRIMARY_SPP} spp");
+        crate::lookup_rounds::write(md, &title, &names, &frames);
+        let box_title =
+            format!("the box scene's direct-lighting frame ({w}×{h}×{PRIMARY_SPP} spp)");
+        crate::lookup_rounds::write_alone(md, &names, &frames, &lit, &box_title);
         Ok(())
     }
 }

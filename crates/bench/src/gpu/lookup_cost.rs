@@ -78,13 +78,10 @@ pub struct LookupConfig {
     pub table_n: usize,
 }
 
-/// A scene whose one triangle lies behind the camera of `path`: every camera ray
-/// misses, so a frame is ray generation, the camera lookup and one root test.
-fn sky_only_scene(path: &BenchPath) -> Result<Scene> {
-    let eye = match path.keys[0].pose {
-        Pose::LookAt(l) => l.eye,
-        Pose::Matrix(m) => m.w_axis.truncate(),
-    };
+/// A scene whose one triangle lies 100 units behind a camera at `eye` looking down −z
+/// (or anywhere but +z): every camera ray misses, so a frame is ray generation, the
+/// camera lookup and one root test.
+pub(crate) fn sky_only_scene(eye: DVec3) -> Result<Scene> {
     let behind = eye + DVec3::new(0.0, 0.0, 100.0);
     let tri = [behind, behind + DVec3::X, behind + DVec3::Y];
     Ok(Scene::from_triangles(
@@ -108,7 +105,10 @@ pub fn lookup_cost(
     path: &BenchPath,
     cfg: LookupConfig,
 ) -> Result<Vec<LookupCost>> {
-    let sky = sky_only_scene(path)?;
+    let sky = sky_only_scene(match path.keys[0].pose {
+        Pose::LookAt(l) => l.eye,
+        Pose::Matrix(m) => m.w_axis.truncate(),
+    })?;
     let (w, h) = (cfg.width, cfg.height);
     let still = vec![
         path.keys[0],

@@ -21,7 +21,7 @@ use shutter_render::{
 };
 
 mod image_error;
-mod lookup_cost;
+pub(crate) mod lookup_cost;
 mod scale;
 
 pub use image_error::{exact_check, image_error, ExactCheck, ImageConfig, ImageError};
