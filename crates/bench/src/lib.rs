@@ -7,7 +7,7 @@
 //!
 //! Sections, in order (each timed; the report lists the times):
 //! 1. accuracy: every scheme × path, the shader's f32 `exact` (emulated on the host,
-//!    see [`twin`]) and the tables (`nearest`, `linear`, N = 2 … 4096, and the N
+//!    see `twin.rs`) and the tables (`nearest`, `linear`, N = 2 … 4096, and the N
 //!    that `CameraTable::auto` picks for 0.1 and 0.01 px), against the scheme's own f64
 //!    path, densely over the shutter, at 640×480 and 3840×2160;
 //! 2. between schemes: each scheme against `trs-slerp` and `lookat-lerp`, rigidity,
@@ -17,7 +17,7 @@
 //!    camera, the image RMSE of tables against a many-sample `exact` render, a check of
 //!    the shader's `exact` against a fine table, and render time against triangles,
 //!    pixels and samples, with BVH build time against triangles;
-//! 5. moving objects ([`objects`]): the object tables' error against N (CPU), and
+//! 5. moving objects (`objects.rs`): the object tables' error against N (CPU), and
 //!    unless `--skip-gpu` the cost of 1, 10 and 100 moving instances against the same
 //!    triangles static and of motion bounds on traversal (GPU and CPU reference);
 //!    `--objects-only` runs this section alone into `objects.md`;

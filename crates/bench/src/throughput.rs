@@ -514,7 +514,7 @@ fn setup<'a>(g: &'a GpuBench, assets: &Path, cfg: &'a ThroughputConfig) -> Resul
 /// part of the section that `examples/lookup-cost.rs` prints (issue 13, goal 5).
 ///
 /// # Errors
-/// As [`run`].
+/// When the mesh does not load, a scene cannot be built or a render fails.
 pub fn lookup_costs(
     g: &GpuBench,
     assets: &Path,
@@ -533,7 +533,7 @@ pub fn lookup_costs(
 /// minute instead of the whole benchmark.
 ///
 /// # Errors
-/// As [`run`].
+/// When the mesh does not load, a scene cannot be built or a render fails.
 pub fn breakdowns(
     g: &GpuBench,
     assets: &Path,

@@ -1,5 +1,8 @@
 //! Command-line arguments: clap derive, with typed value parsers so that `--help` lists
 //! the schemes and lookups and a bad value is refused before any work.
+// The `///` comments below are clap's help text, printed verbatim: `[camera].table`
+// names a table of the scene file, not an item, and must stay unescaped.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 use std::path::PathBuf;
 

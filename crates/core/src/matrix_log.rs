@@ -67,7 +67,7 @@ fn pade_log1p(x: &DMat4) -> DMat4 {
 /// unique or not usable) is refused, and the result's bottom row is set to exactly
 /// (0, 0, 0, 0). A rotation of at least [`crate::tolerance::CLOSED_FORM_MIN_ANGLE`]
 /// times a stretch that commutes with it gets the closed form
-/// ln c·nnᵀ + ln a·(I − nnᵀ) + θ·\[n\]× ([`crate::rotation_stretch`]), accurate to
+/// ln c·nnᵀ + ln a·(I − nnᵀ) + θ·\[n\]× (`rotation_stretch.rs`), accurate to
 /// ~1e-15 up to the margin; everything else inverse scaling and squaring. The result must satisfy ‖exp(X) − A‖₁ ≤ [`LOG_RESIDUAL`]·‖A‖₁.
 ///
 /// # Errors

@@ -20,7 +20,7 @@ use crate::tolerance::{SQRT_CONVERGENCE, SQRT_MAX_ITERATIONS, SQRT_RESIDUAL};
 /// [`SQRT_MAX_ITERATIONS`], refuses a singular iterate, and the result must satisfy
 /// ‖Y² − A‖₁ ≤ [`SQRT_RESIDUAL`]·‖A‖₁. sqrt(I) = I exactly. A rotation of at least
 /// [`crate::tolerance::CLOSED_FORM_MIN_ANGLE`] times a stretch that commutes with it
-/// gets the closed form R(n, θ/2)·S^½ ([`crate::rotation_stretch`]) instead.
+/// gets the closed form R(n, θ/2)·S^½ (`rotation_stretch.rs`) instead.
 ///
 /// # Errors
 /// [`PathError::NonFinite`] for a non-finite A; [`PathError::NoPrincipalLog`] when A has

@@ -37,7 +37,7 @@ pub const EIGEN_IMAG_REL: f64 = 1e-7;
 
 /// Smallest rotation angle (radians, 150°) at which the principal log and square root of
 /// a rotation times a commuting stretch are taken in closed form
-/// ([`crate::rotation_stretch`]) instead of by Denman–Beavers: below it the iteration is
+/// (`rotation_stretch.rs`) instead of by Denman–Beavers: below it the iteration is
 /// at its floor (relative log error ≤ 7e-15 up to 160° on generic axes, measured), above
 /// it the error grows like 1/(π − θ)² (6e-14 at 170°, 3e-11 at 178°, failure from 179°).
 /// Every shipped scene's `alexa` keys turn less (≤ 120°), so their paths keep their bits.

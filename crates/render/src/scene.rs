@@ -79,7 +79,7 @@ impl Scene {
     /// Load every mesh of `desc` (OBJ through tobj, triangulated), transform each static
     /// mesh to world space, and build the BVH in the camera-world space of `desc.camera`
     /// (origin at the camera's eye at mid-shutter). Each moving mesh becomes an instance
-    /// (module [`crate::instance`]): an object-space BVH shared by every mesh of the same
+    /// (module `instance`): an object-space BVH shared by every mesh of the same
     /// file, and its object table for a `desc.image` frame ([`CameraDesc::object_table`]).
     /// Input triangle indices ([`Scene::original_index`]) count every mesh's triangles in
     /// file order.

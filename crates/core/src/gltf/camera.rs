@@ -20,7 +20,7 @@ pub struct GltfCamera {
     /// `cameras[0] (node "Camera")` (`(nodes[2])` for a node without a name).
     pub object: String,
     /// Its keys: one (a static camera, at the shot's start time), or one per key time of
-    /// the node's tracks (trs-slerp reproduces them exactly: [`super::animation`]), or
+    /// the node's tracks (trs-slerp reproduces them exactly: `gltf/animation.rs`), or
     /// one per key time of its chain (with [`GltfCamera::chain`]).
     pub keys: Vec<Key>,
     /// The exact motion of a camera that trs-slerp does not reproduce (`STEP`,

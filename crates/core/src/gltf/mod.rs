@@ -1,10 +1,10 @@
 //! Reading glTF 2.0 shots (`.gltf`, `.glb`) into Shutter's scene pieces: meshes with
 //! their materials and motion, the camera and the sun.
 //!
-//! One concept a file: [`document`] (the JSON or `.glb` container and its buffers),
-//! [`accessor`] (bounds-checked typed reads), [`nodes`] (the hierarchy and local
-//! transforms), [`meshes`] (triangles), [`materials`], [`camera`] (the camera and the
-//! lights), [`animation`] (samplers → tracks → paths, and what is exact) and [`error`].
+//! One concept a file: `document` (the JSON or `.glb` container and its buffers),
+//! `accessor` (bounds-checked typed reads), `nodes` (the hierarchy and local
+//! transforms), `meshes` (triangles), `materials`, `camera` (the camera and the
+//! lights), `animation` (samplers → tracks → paths, and what is exact) and `error`.
 //!
 //! What is read and what is ignored is listed in the README's glTF section; the scene
 //! files' `[gltf]` table and `shutter render shot.glb` build a

@@ -21,7 +21,7 @@ fn box_distance(a: &Aabb, b: &Aabb) -> f64 {
 }
 
 impl CameraDesc {
-    /// The box of the eye over the shutter: the eye at [`DISTANCE_SAMPLES`] + 1 uniform
+    /// The box of the eye over the shutter: the eye at `DISTANCE_SAMPLES` + 1 uniform
     /// times and every key time inside, grown by the largest step between neighbours
     /// (so a path that bulges between two samples stays inside).
     pub fn eye_bounds(&self) -> Aabb {
@@ -51,7 +51,7 @@ impl CameraDesc {
     /// for `exact`, `Fixed(n)` uniform — and for `auto` the smallest table whose object
     /// bound ([`CameraTable::auto_object`]) meets `max_error_px` seen from the camera:
     /// d is the distance from [`CameraDesc::eye_bounds`] to the object's motion bounds
-    /// through a fine table of [`DISTANCE_SAMPLES`] + 1 entries grown by a tenth of that
+    /// through a fine table of `DISTANCE_SAMPLES` + 1 entries grown by a tenth of that
     /// box's diagonal, the fov the smallest of the camera's keys. This is the one-window
     /// case of [`CameraDesc::object_tables`].
     ///

@@ -27,7 +27,7 @@
 //!
 //! ## Rotation
 //! The key quaternions are first made a chain on the shortest arcs: q̂₀ = q₀, q̂ᵢ = ±qᵢ
-//! with q̂ᵢ₋₁·q̂ᵢ ≥ 0 (at exactly 0, a 180° step, qᵢ is kept as given, as [`slerp`] does),
+//! with q̂ᵢ₋₁·q̂ᵢ ≥ 0 (at exactly 0, a 180° step, qᵢ is kept as given, as [`slerp`](crate::slerp::slerp) does),
 //! so a key at 180° (whose canonical sign is a coin toss near w = 0) never flips the
 //! path. The angular velocity of a segment, in the body frame, is vᵢ = log(q̂ᵢ*·q̂ᵢ₊₁)/hᵢ
 //! (a rotation vector per unit time; the rotation's axis is the same in both keys'
