@@ -109,6 +109,7 @@ fn override_defaults_are_the_host_values() {
         ("TRACE_WORKGROUP", TRACE_WORKGROUP),
         ("RENDER_MODE", RenderMode::default() as u32),
         ("CAMERA_LOOKUP", CameraLookup::default() as u32),
+        ("CAMERA_FOV_VARIES", 1),
         ("SCENE_LIGHTS", LightSet::ALL.bits()),
         ("SCENE_INSTANCES", 1),
         ("SCENE_SINGLE_SIDED", 1),
@@ -132,6 +133,7 @@ fn override_defaults_are_the_host_values() {
     assert_eq!(
         names,
         [
+            "CAMERA_FOV_VARIES",
             "CAMERA_LOOKUP",
             "PRIVATE_STACK",
             "PROFILE",
