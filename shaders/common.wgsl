@@ -44,6 +44,8 @@ override SPLIT_TRIANGLES: u32 = 0u;
 // Triangles per binding: 2^21 × 48 bytes = 96 MiB.
 const TRIANGLE_CHUNK_BITS: u32 = 21u;
 const TRIANGLE_CHUNK: u32 = 2097152u;
+// Texels a row of the node texture: 2^NODE_ROW_BITS (layout.rs NODE_ROW_BITS).
+const NODE_ROW_BITS: u32 = 12u;
 
 // A primitive id that means "no hit".
 const MISS: u32 = 0xffffffffu;
@@ -241,7 +243,13 @@ const TLAS_INNER: u32 = 0xffffffffu;
 const TLAS_STATIC: u32 = 0xfffffffeu;
 
 // Scene: one update per scene.
-@group(0) @binding(0) var<storage, read> nodes: array<vec4<u32>>;
+// The BVH nodes (CWBVH, 80 bytes = 5 texels each) in an Rgba32Uint texture of rows of
+// 2^NODE_ROW_BITS texels: texel k at (k mod 2^bits, k >> bits) (traverse.wgsl node_texel).
+// A texture rather than a storage buffer: on llvmpipe its texel fetch is cheaper than a
+// storage read (8–11% less CPU time on primary rays, docs/bench/lit-kernel.md), on GPUs
+// it is the classic path for BVH nodes (Aila and Laine 2009), and its size is bounded by
+// the texture's rows rather than by the storage binding (128 MiB on lavapipe).
+@group(0) @binding(0) var nodes: texture_2d<u32>;
 // Triangles TRIANGLE_CHUNK at a time across four bindings (a storage binding holds at
 // most 128 MiB on lavapipe): global triangle i is chunk i / TRIANGLE_CHUNK, element
 // i % TRIANGLE_CHUNK (triangle_at in traverse.wgsl). Unused chunks hold one dummy.

@@ -2,7 +2,7 @@
 // "Efficient incoherent ray traversal on GPUs through compressed wide BVHs"), following
 // obvhs 0.4 cwbvh/traverse_macro.rs and CwBvhNode::intersect_ray step for step.
 //
-// A node is 80 bytes, read as 5 vec4<u32>:
+// A node is 80 bytes, read as 5 texels (vec4<u32>) of the node texture:
 //   q0: p.xyz (f32 bits), w = e[0] | e[1] << 8 | e[2] << 16 | imask << 24
 //   q1: child_base_idx, primitive_base_idx, child_meta[0..4], child_meta[4..8]
 //   q2: child_min_x[0..4], child_min_x[4..8], child_max_x[0..4], child_max_x[4..8]
@@ -71,17 +71,23 @@ fn intersect_children4(
     return mask;
 }
 
+// Texel k of the node texture (common.wgsl `nodes`).
+fn node_texel(k: u32) -> vec4<u32> {
+    let row_mask = (1u << NODE_ROW_BITS) - 1u;
+    return textureLoad(nodes, vec2<u32>(k & row_mask, k >> NODE_ROW_BITS), 0);
+}
+
 // CwBvhNode::intersect_ray: the hit mask of a node's children. High byte: internal
 // children by traversal priority (bit 24 + (slot ^ octant)); low 24 bits: the leaves'
 // primitives, unary-coded from their offsets. Returns (hit mask, child_base_idx,
 // primitive_base_idx, imask).
 fn intersect_node(index: u32, ray: TraversalRay, tmax: f32) -> vec4<u32> {
     let base = index * 5u;
-    let q0 = nodes[base];
-    let q1 = nodes[base + 1u];
-    let q2 = nodes[base + 2u];
-    let q3 = nodes[base + 3u];
-    let q4 = nodes[base + 4u];
+    let q0 = node_texel(base + 0u);
+    let q1 = node_texel(base + 1u);
+    let q2 = node_texel(base + 2u);
+    let q3 = node_texel(base + 3u);
+    let q4 = node_texel(base + 4u);
     let p = bitcast<vec3<f32>>(q0.xyz);
     let extent = vec3<f32>(
         bitcast<f32>((q0.w & 0xffu) << 23u),

@@ -95,7 +95,7 @@ fn gpu_ray_list_places_moving_meshes_at_the_opening() {
     let desc = scene(THREE_MOVERS);
     let scene = Scene::load(&desc).unwrap();
     let (g, r) = gpu();
-    let prepared = r.prepare(&g.device, &scene).unwrap();
+    let prepared = r.prepare(&g.device, &g.queue, &scene).unwrap();
     let hits = r
         .trace_rays(&g.device, &g.queue, &prepared, &ray_list(&scene))
         .unwrap();

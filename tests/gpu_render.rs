@@ -177,7 +177,7 @@ fn axis_aligned_rays() {
     )
     .unwrap();
     let (g, r) = gpu();
-    let prepared = r.prepare(&g.device, &scene).unwrap();
+    let prepared = r.prepare(&g.device, &g.queue, &scene).unwrap();
     let mut rays = Vec::new();
     let mut expect = Vec::new();
     for axis in 0..3 {

@@ -236,7 +236,7 @@ fn a_single_sided_quad_is_met_from_its_front_only_static_mirrored_and_moving() {
             &trace_rays_cpu(&scene, &rays),
             &format!("CPU, {}", p.what),
         );
-        let prepared = r.prepare(&g.device, &scene).unwrap();
+        let prepared = r.prepare(&g.device, &g.queue, &scene).unwrap();
         let hits = r.trace_rays(&g.device, &g.queue, &prepared, &rays).unwrap();
         check_cases(&scene, &cases, &hits, &format!("GPU, {}", p.what));
     }

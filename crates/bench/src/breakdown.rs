@@ -130,7 +130,7 @@ fn best_times(
     let mut kernels = Vec::new();
     for v in variants() {
         let renderer = GpuRenderer::new(device)?.with_options(v.options);
-        let prepared = renderer.prepare(device, scene)?;
+        let prepared = renderer.prepare(device, queue, scene)?;
         kernels.push((renderer, prepared, v.mode));
     }
     let mut best = vec![Best::NONE; kernels.len() + 1];

@@ -15,6 +15,13 @@ pub const TRIANGLE_CHUNK: u32 = 1 << TRIANGLE_CHUNK_BITS;
 /// The triangle bindings (`triangles`, `triangles_1` … `triangles_3`): a scene of up to
 /// `TRIANGLE_BINDINGS × TRIANGLE_CHUNK` (8,388,608) triangles binds.
 pub const TRIANGLE_BINDINGS: usize = 4;
+/// `NODE_ROW_BITS`: the BVH nodes are an `Rgba32Uint` texture of rows of
+/// 2^`NODE_ROW_BITS` texels, node i in texels 5i … 5i + 4 (texel k at
+/// (k mod 2^bits, k >> bits)); the rows a texture may have (the adapter's
+/// `max_texture_dimension_2d`, 16384 on lavapipe: 13.4 M nodes) bound the tree.
+pub const NODE_ROW_BITS: u32 = 12;
+/// Texels (16 bytes) a CWBVH node takes: 80 bytes.
+pub const NODE_TEXELS: u32 = 5;
 /// `MAX_WORKGROUP_INVOCATIONS`: the workgroup stack array holds this many traversal
 /// stacks, so no kernel's workgroup may be larger.
 pub const MAX_WORKGROUP_INVOCATIONS: u32 = 64;

@@ -84,17 +84,16 @@ impl GpuBench {
         let chunk = u64::from(TRIANGLE_CHUNK) * TRIANGLE_BYTES;
         let tris = scene.triangle_count() as u64;
         let most = TRIANGLE_BINDINGS as u64 * u64::from(TRIANGLE_CHUNK);
-        let nodes = scene.node_count() as u64 * NODE_BYTES;
-        if tris > most || chunk.min(tris * TRIANGLE_BYTES) > binding || nodes > binding {
+        if tris > most || chunk.min(tris * TRIANGLE_BYTES) > binding {
             return Err(format!(
-                "{tris} triangles (at most {most}, {} MiB a binding) or the node buffer ({} MiB) exceed the adapter's largest storage binding ({} MiB)",
+                "{tris} triangles (at most {most}, {} MiB a binding) exceed the adapter's largest storage binding ({} MiB)",
                 chunk >> 20,
-                nodes >> 20,
                 binding >> 20
             ));
         }
+        // The nodes: the renderer refuses more than its node texture holds.
         self.renderer
-            .prepare(&self.gpu.device, scene)
+            .prepare(&self.gpu.device, &self.gpu.queue, scene)
             .map_err(|e| e.to_string())
     }
 

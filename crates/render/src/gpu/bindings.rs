@@ -14,6 +14,7 @@ use crate::layout::{
     Triangle,
 };
 use crate::layout::{InstanceEntry, InstanceRecord, TlasNode, TRIANGLE_BINDINGS, TRIANGLE_CHUNK};
+use crate::layout::{NODE_ROW_BITS, NODE_TEXELS};
 use crate::scene::Scene;
 use crate::twin::CameraTwin;
 
@@ -109,7 +110,7 @@ pub(crate) type Binding = (&'static str, u32);
 /// static tree's in `nodes` and `triangles`, with the instance records and their table
 /// entries, `crate::instance`).
 pub(crate) struct SceneGroup {
-    nodes: wgpu::Buffer,
+    nodes: wgpu::Texture,
     /// The triangles in chunks of `TRIANGLE_CHUNK` (a dummy where a chunk is unused).
     triangles: [wgpu::Buffer; TRIANGLE_BINDINGS],
     materials: wgpu::Buffer,
@@ -142,7 +143,7 @@ impl SceneGroup {
             device,
             "scene",
             &[
-                storage_entry(b[0].1, true, size_of_u64::<CwBvhNode>()),
+                texture_entry(b[0].1),
                 storage_entry(b[1].1, true, size_of_u64::<Triangle>()),
                 storage_entry(b[2].1, true, size_of_u64::<layout::Material>()),
                 storage_entry(b[3].1, true, size_of_u64::<layout::AreaLight>()),
@@ -160,8 +161,13 @@ impl SceneGroup {
     /// binding (the `SPLIT_TRIANGLES` override).
     ///
     /// # Errors
-    /// `RenderError::Gpu` when the triangles exceed the bindings ([`check_triangle_count`]).
-    pub fn upload(device: &wgpu::Device, scene: &Scene) -> Result<(SceneGroup, bool), RenderError> {
+    /// `RenderError::Gpu` when the triangles exceed the bindings ([`check_triangle_count`])
+    /// or the nodes the node texture ([`check_node_count`]).
+    pub fn upload(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+    ) -> Result<(SceneGroup, bool), RenderError> {
         let packed = GpuInstances::new(scene);
         check_triangle_count(packed.triangles.len())?;
         let mut chunks = packed.triangles.chunks(TRIANGLE_CHUNK as usize);
@@ -170,7 +176,7 @@ impl SceneGroup {
         });
         let split = packed.triangles.len() > TRIANGLE_CHUNK as usize;
         let group = SceneGroup {
-            nodes: storage_buffer(device, "cwbvh nodes", &packed.nodes),
+            nodes: node_texture(device, queue, &packed.nodes)?,
             triangles,
             materials: storage_buffer(device, "materials", &scene.materials),
             lights: storage_buffer(device, "lights", &scene.lights),
@@ -188,7 +194,14 @@ impl SceneGroup {
             "scene",
             layout,
             &[
-                (b[0].1, self.nodes.as_entire_binding()),
+                (
+                    b[0].1,
+                    wgpu::BindingResource::TextureView(
+                        &self
+                            .nodes
+                            .create_view(&wgpu::TextureViewDescriptor::default()),
+                    ),
+                ),
                 (b[1].1, self.triangles[0].as_entire_binding()),
                 (b[2].1, self.materials.as_entire_binding()),
                 (b[3].1, self.lights.as_entire_binding()),
@@ -201,6 +214,80 @@ impl SceneGroup {
             ],
         )
     }
+}
+
+fn texture_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Uint,
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
+const _: () = assert!(size_of::<CwBvhNode>() == 16 * NODE_TEXELS as usize);
+
+/// The rows of the node texture that `nodes` nodes take (at least one).
+fn node_rows(nodes: usize) -> usize {
+    (nodes * NODE_TEXELS as usize)
+        .max(1)
+        .div_ceil(1 << NODE_ROW_BITS)
+}
+
+/// Refuse a tree whose node texture would have more rows than the adapter's
+/// `max_texture_dimension_2d` (`max_rows`).
+pub(crate) fn check_node_count(nodes: usize, max_rows: u32) -> Result<(), RenderError> {
+    if node_rows(nodes) > max_rows as usize {
+        let most = (max_rows as usize) << NODE_ROW_BITS;
+        return Err(RenderError::Gpu(format!(
+            "{nodes} BVH nodes: the GPU path's node texture holds at most {} ({max_rows} rows of {} texels, {NODE_TEXELS} a node); render on the CPU reference (--device cpu)",
+            most / NODE_TEXELS as usize,
+            1u32 << NODE_ROW_BITS
+        )));
+    }
+    Ok(())
+}
+
+/// The nodes as an `Rgba32Uint` texture (`layout::NODE_ROW_BITS`): node i in texels
+/// 5i … 5i + 4, rows of 2^`NODE_ROW_BITS` texels, the last row padded with zeros.
+///
+/// # Errors
+/// `RenderError::Gpu` when the tree needs more rows than the adapter allows
+/// ([`check_node_count`]).
+fn node_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    nodes: &[CwBvhNode],
+) -> Result<wgpu::Texture, RenderError> {
+    check_node_count(nodes.len(), device.limits().max_texture_dimension_2d)?;
+    let width = 1usize << NODE_ROW_BITS;
+    let height = node_rows(nodes.len());
+    let mut bytes = vec![0u8; width * height * 16];
+    let node_bytes: &[u8] = bytemuck::cast_slice(nodes);
+    bytes[..node_bytes.len()].copy_from_slice(node_bytes);
+    Ok(device.create_texture_with_data(
+        queue,
+        &wgpu::TextureDescriptor {
+            label: Some("cwbvh nodes"),
+            size: wgpu::Extent3d {
+                width: width as u32,
+                height: height as u32,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba32Uint,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING,
+            view_formats: &[],
+        },
+        wgpu::util::TextureDataOrder::LayerMajor,
+        &bytes,
+    ))
 }
 
 /// Refuse more triangles than the triangle bindings hold (`TRIANGLE_BINDINGS` ×
@@ -414,7 +501,25 @@ pub(crate) const GROUPS: [(&str, u32, &[Binding]); 4] = [
 
 #[cfg(test)]
 mod tests {
-    use super::check_triangle_count;
+    use super::{check_node_count, check_triangle_count};
+
+    /// 16384 rows of 4096 texels hold 13,421,772 nodes of 5 texels; one more is refused,
+    /// naming the count and the CPU reference.
+    #[test]
+    fn the_node_texture_holds_its_rows() {
+        assert!(check_node_count(0, 1).is_ok());
+        assert!(check_node_count(819, 1).is_ok());
+        assert!(check_node_count(820, 1).is_err());
+        let most = (16384usize * 4096) / 5;
+        assert!(check_node_count(most, 16384).is_ok());
+        let e = check_node_count(most + 1, 16384).unwrap_err().to_string();
+        assert!(
+            e.contains("13421773 BVH nodes")
+                && e.contains("at most 13421772")
+                && e.contains("--device cpu"),
+            "{e}"
+        );
+    }
 
     #[test]
     fn the_triangle_bindings_hold_four_chunks() {

@@ -8,8 +8,8 @@ use super::bindings::GROUPS;
 use super::pipelines::{Profile, SHADER_SOURCE, TRACE_WORKGROUP, WORKGROUP_X, WORKGROUP_Y};
 use crate::layout::{
     CameraLookup, LightSet, RenderMode, WarpCode, LIGHT_HIT_BIT, MATERIAL_INDEX_MASK,
-    MAX_WORKGROUP_INVOCATIONS, MISS, NO_HIT_DISTANCE, SINGLE_SIDED_BIT, STACK_SIZE, TLAS_INNER,
-    TLAS_STATIC, TRIANGLE_CHUNK, TRIANGLE_CHUNK_BITS,
+    MAX_WORKGROUP_INVOCATIONS, MISS, NODE_ROW_BITS, NO_HIT_DISTANCE, SINGLE_SIDED_BIT, STACK_SIZE,
+    TLAS_INNER, TLAS_STATIC, TRIANGLE_CHUNK, TRIANGLE_CHUNK_BITS,
 };
 use crate::sampling::{DIM_LIGHT, DIM_PIXEL, DIM_TIME, R1_ALPHA, R2_ALPHA_X, R2_ALPHA_Y};
 
@@ -54,7 +54,8 @@ fn override_default(m: &Module, name: &str) -> Literal {
 #[test]
 fn shared_constants_have_one_value() {
     let m = module();
-    let u32s: [(&str, u32); 31] = [
+    let u32s: [(&str, u32); 32] = [
+        ("NODE_ROW_BITS", NODE_ROW_BITS),
         ("TRIANGLE_CHUNK_BITS", TRIANGLE_CHUNK_BITS),
         ("TRIANGLE_CHUNK", TRIANGLE_CHUNK),
         ("PROFILE_NO_SHADOW_TRACE", Profile::NoShadowTrace as u32),

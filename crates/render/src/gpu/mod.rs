@@ -120,17 +120,21 @@ impl GpuRenderer {
         self.options
     }
 
-    /// Upload a scene's BVH nodes, triangles, materials and lights.
+    /// Upload a scene's BVH nodes (a texture, written through `queue`), triangles,
+    /// materials and lights.
     ///
     /// # Errors
     /// `RenderError::Gpu` when the scene has more triangles than the triangle bindings
-    /// hold (`layout::TRIANGLE_BINDINGS` × `layout::TRIANGLE_CHUNK`).
+    /// hold (`layout::TRIANGLE_BINDINGS` × `layout::TRIANGLE_CHUNK`) or more nodes than
+    /// the node texture's rows (`layout::NODE_ROW_BITS`; the adapter's
+    /// `max_texture_dimension_2d`).
     pub fn prepare(
         &self,
         device: &wgpu::Device,
+        queue: &wgpu::Queue,
         scene: &Scene,
     ) -> Result<PreparedScene, RenderError> {
-        let (buffers, split_triangles) = SceneGroup::upload(device, scene)?;
+        let (buffers, split_triangles) = SceneGroup::upload(device, queue, scene)?;
         Ok(PreparedScene {
             bind_group: buffers.bind(device, &self.layouts.scene),
             node_count: scene.bvh.nodes.len() as u32,
@@ -153,7 +157,7 @@ impl GpuRenderer {
         job: &RenderJob,
         progress: &mut dyn FnMut(u64, u64),
     ) -> Result<Image, RenderError> {
-        let prepared = self.prepare(device, job.scene())?;
+        let prepared = self.prepare(device, queue, job.scene())?;
         self.render_prepared(device, queue, &prepared, job, progress)
     }
 }
