@@ -181,7 +181,7 @@ struct PassParams {
     tile_height: u32,
     sample_index: u32,
     sample_count: u32,
-    _pad1: u32,
+    row_stride: u32,
     _pad2: u32,
 }
 

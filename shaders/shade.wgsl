@@ -144,10 +144,20 @@ fn radiance(origin: vec3<f32>, direction: vec3<f32>, pixel: u32, sample_index: u
 // One invocation per pixel and pass: pixel (tile_x + gid.x, tile_y + gid.y), samples
 // sample_index .. sample_index + sample_count in order, summed in a register and written
 // once (the same f32 additions in the same order as one pass a sample); sample 0
-// initialises the accumulator.
+// initialises the accumulator. Workgroup row r renders block row (r · row_stride) mod R
+// of the tile's R block rows (row_stride coprime to R: a permutation), so any run of
+// consecutive workgroups, such as the share of a dispatch one llvmpipe thread takes,
+// spreads over the whole tile instead of one band of it; every pixel is the same.
 @compute @workgroup_size(WORKGROUP_X, WORKGROUP_Y)
-fn render(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invocation_index) li: u32) {
+fn render(
+    @builtin(workgroup_id) wg: vec3<u32>,
+    @builtin(num_workgroups) groups: vec3<u32>,
+    @builtin(local_invocation_id) lid: vec3<u32>,
+    @builtin(local_invocation_index) li: u32,
+) {
     lane = li;
+    let block_row = (wg.y * pass_params.row_stride) % groups.y;
+    let gid = vec2<u32>(wg.x * WORKGROUP_X + lid.x, block_row * WORKGROUP_Y + lid.y);
     if gid.x >= pass_params.tile_width || gid.y >= pass_params.tile_height {
         return;
     }

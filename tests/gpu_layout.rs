@@ -173,7 +173,7 @@ probe_struct!(frame_params_layout, FrameParams, [width: "u", height: "u", seed: 
 probe_struct!(camera_params_layout, CameraParams, [lookup: "u", entry_count: "u", key_count: "u", warp: "u", warp_exponent: "f", open: "f", close: "f", aspect: "f", row_delay: "f", exposure: "f", rows_bottom_up: "u", fov_deg: "f"]);
 probe_struct!(camera_entry_layout, CameraEntry, [packed0: "v4", packed1: "v4", packed2: "v4"]);
 probe_struct!(exact_key_layout, ExactKey, [m: "m4", rotation: "v4", time: "f", fov_deg: "f", _pad0: "f", _pad1: "f"]);
-probe_struct!(pass_params_layout, PassParams, [tile_x: "u", tile_y: "u", tile_width: "u", tile_height: "u", sample_index: "u", sample_count: "u", _pad1: "u", _pad2: "u"]);
+probe_struct!(pass_params_layout, PassParams, [tile_x: "u", tile_y: "u", tile_width: "u", tile_height: "u", sample_index: "u", sample_count: "u", row_stride: "u", _pad2: "u"]);
 probe_struct!(trace_ray_layout, TraceRay, [origin: "v3", tmax: "f", direction: "v3", any_hit: "u"]);
 probe_struct!(trace_hit_layout, TraceHit, [primitive: "u", t: "f", _pad0: "u", _pad1: "u"]);
 probe_struct!(instance_record_layout, InstanceRecord, [bounds_min: "v3", entry_base: "u", bounds_max: "v3", entry_count: "u", node_base: "u", triangle_base: "u", slot_base: "u", material: "u", lookup: "u", window_start: "f", window_end: "f", window_scale: "f"]);

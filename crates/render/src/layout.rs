@@ -371,8 +371,9 @@ pub struct PassParams {
     pub sample_index: u32,
     /// Samples of this dispatch: `sample_index .. sample_index + sample_count`.
     pub sample_count: u32,
-    /// Padding.
-    pub _pad1: u32,
+    /// Workgroup row r renders block row (r · row_stride) mod R of the tile's R block
+    /// rows: coprime to R (`row_stride`), so a permutation.
+    pub row_stride: u32,
     /// Padding.
     pub _pad2: u32,
 }

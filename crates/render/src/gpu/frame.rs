@@ -49,6 +49,24 @@ fn passes(spp: u32, per_submit: u32, per_dispatch: u32) -> Vec<Vec<Range<u32>>> 
         .collect()
 }
 
+/// A multiplier for the kernel's block-row permutation over `rows` block rows: near
+/// rows / φ (the golden ratio, so consecutive workgroup rows land far apart and any run
+/// of them covers the tile evenly; Knuth, TAOCP vol. 3, §6.4) and coprime to `rows`, so
+/// r ↦ r · stride mod rows is a permutation.
+fn row_stride(rows: u32) -> u32 {
+    let gcd = |mut a: u32, mut b: u32| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    let mut s = ((f64::from(rows) * 0.618_033_988_75).round() as u32).max(1);
+    while gcd(s, rows.max(1)) != 1 {
+        s += 1;
+    }
+    s
+}
+
 /// The pass table of one tile: a `PassParams` per pass, `stride` bytes apart (the uniform
 /// offset alignment).
 fn pass_table(tile: &Tile, passes: &[Range<u32>], stride: u64) -> Vec<u8> {
@@ -61,6 +79,7 @@ fn pass_table(tile: &Tile, passes: &[Range<u32>], stride: u64) -> Vec<u8> {
             tile_height: tile.height,
             sample_index: run.start,
             sample_count: run.end - run.start,
+            row_stride: row_stride(tile.height.div_ceil(WORKGROUP_Y)),
             ..Default::default()
         };
         let at = (stride * i as u64) as usize;
