@@ -272,4 +272,28 @@ mod tests {
         assert_eq!((whole[0][0].clone(), whole[10][0].clone()), (0..6, 60..64));
         assert_eq!(passes(3, 3, 1), [[0..1, 1..2, 2..3]]);
     }
+
+    /// r ↦ r · stride mod rows visits every block row once, for every tile height up
+    /// to 4096 rows of workgroups; and the first half of the workgroup rows (one thread's
+    /// share of two) covers both halves of the tile about equally.
+    #[test]
+    fn the_block_row_permutation_is_one() {
+        for rows in 1..=4096u32 {
+            let s = super::row_stride(rows);
+            let mut seen = vec![false; rows as usize];
+            for r in 0..rows {
+                let b = ((u64::from(r) * u64::from(s)) % u64::from(rows)) as usize;
+                assert!(!seen[b], "rows {rows}, stride {s}: block row {b} twice");
+                seen[b] = true;
+            }
+            if rows >= 16 {
+                let top = (0..rows / 2).filter(|r| (r * s) % rows < rows / 2).count() as f64;
+                let half = f64::from(rows / 2);
+                assert!(
+                    (top / half - 0.5).abs() < 0.2,
+                    "rows {rows}: {top} of {half} on top"
+                );
+            }
+        }
+    }
 }
