@@ -72,6 +72,8 @@ pub struct Options {
     pub assets: PathBuf,
     /// Run the moving-objects section only: its CSVs and `objects.md`, nothing else.
     pub objects_only: bool,
+    /// Run the throughput section only: `throughput.md`, nothing else (needs a GPU).
+    pub throughput_only: bool,
 }
 
 /// The output folder when none is given: `docs/bench` (the figures the README quotes),
@@ -260,6 +262,16 @@ pub fn run(args: Options) -> Result<()> {
     };
     if args.objects_only {
         return objects_only(device.as_ref(), &args, &config, &started);
+    }
+    if args.throughput_only {
+        let (md, failure) =
+            throughput_section(device.as_ref(), &args.assets, &config, &mut sections);
+        throughput::write(&out, &command_line(), &started, &md)?;
+        eprintln!("bench: wrote {}", out.join("throughput.md").display());
+        if let Some(f) = failure {
+            anyhow::bail!("{f} (see throughput.md)");
+        }
+        return Ok(());
     }
 
     let sweep = section(&mut sections, "accuracy sweep", || {

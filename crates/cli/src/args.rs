@@ -236,6 +236,11 @@ pub struct BenchArgs {
     /// motion-bound cost): its CSVs and `objects.md`, leaving the other outputs alone.
     #[arg(long)]
     pub objects_only: bool,
+    /// Run only the renderer's throughput section (BVH presets, primary rays and lit
+    /// samples a second beside the CPU reference, the lit kernel's breakdown, the lookup's
+    /// cost): `throughput.md`, leaving the other outputs alone.
+    #[arg(long, conflicts_with = "objects_only")]
+    pub throughput_only: bool,
 }
 
 /// A finite key time.

@@ -33,6 +33,7 @@ fn bench(a: BenchArgs) -> Result<()> {
         skip_gpu: a.skip_gpu,
         assets: a.assets,
         objects_only: a.objects_only,
+        throughput_only: a.throughput_only,
     })
 }
 
