@@ -44,12 +44,16 @@ fn entry_matrix(e: CameraEntry) -> mat4x4<f32> {
     );
 }
 
-fn table_entry(i: u32) -> CameraSample {
-    var fov = camera.fov_deg;
+// Entry i's fov: its own where the table's entries differ, else the one in CameraParams.
+fn entry_fov(i: u32) -> f32 {
     if CAMERA_FOV_VARIES != 0u {
-        fov = camera_fovs[i];
+        return camera_fovs[i];
     }
-    return CameraSample(entry_matrix(camera_entries[i]), fov);
+    return camera.fov_deg;
+}
+
+fn table_entry(i: u32) -> CameraSample {
+    return CameraSample(entry_matrix(camera_entries[i]), entry_fov(i));
 }
 
 // nearest: i = floor(x·(N−1) + ½).
@@ -69,12 +73,8 @@ fn lookup_linear(x: f32) -> CameraSample {
     let w = f - f32(i0);
     let a = camera_entries[i0];
     let b = camera_entries[min(i0 + 1u, n - 1u)];
-    var fa = camera.fov_deg;
-    var fb = camera.fov_deg;
-    if CAMERA_FOV_VARIES != 0u {
-        fa = camera_fovs[i0];
-        fb = camera_fovs[min(i0 + 1u, n - 1u)];
-    }
+    let fa = entry_fov(i0);
+    let fb = entry_fov(min(i0 + 1u, n - 1u));
     let blend = CameraEntry(
         a.packed0 * (1.0 - w) + b.packed0 * w,
         a.packed1 * (1.0 - w) + b.packed1 * w,

@@ -170,7 +170,7 @@ pub(crate) fn write_alone(
 ) {
     let lit_cpu: Option<Vec<f64>> = lit
         .first()
-        .map_or(Some(Vec::new()), |f| f.iter().map(|f| f.cpu_ms).collect());
+        .and_then(|f| f.iter().map(|f| f.cpu_ms).collect());
     let Some(lit_cpu) = lit_cpu.filter(|c| !c.is_empty()) else {
         return;
     };

@@ -470,8 +470,7 @@ impl Setup<'_> {
 /// # Errors
 /// When the mesh does not load, a scene cannot be built or a render fails.
 pub fn run(g: &GpuBench, assets: &Path, cfg: &ThroughputConfig, md: &mut String) -> Result<()> {
-    let _ = writeln!(md, "{}\n", g.gpu.describe());
-    let setup = setup(g, assets, cfg)?;
+    let setup = described_setup(g, assets, cfg, md)?;
     setup.presets(md)?;
     let scene = setup.dragon_scene(shutter_render::default_build_params())?;
     setup.primary(md, &scene)?;
@@ -493,6 +492,18 @@ fn load_dragon(assets: &Path, cfg: &ThroughputConfig) -> Result<Vec<[DVec3; 3]>>
         .iter()
         .map(|t| t.map(|p| to_world.transform_point3(p)))
         .collect())
+}
+
+/// The tables' shared setup (the dragon and the still camera looking at it), after the
+/// adapter's description in `md`: how every entry point of the section begins.
+fn described_setup<'a>(
+    g: &'a GpuBench,
+    assets: &Path,
+    cfg: &'a ThroughputConfig,
+    md: &mut String,
+) -> Result<Setup<'a>> {
+    let _ = writeln!(md, "{}\n", g.gpu.describe());
+    setup(g, assets, cfg)
 }
 
 /// The tables' shared setup: the dragon and the still camera looking at it.
@@ -521,8 +532,7 @@ pub fn lookup_costs(
     cfg: &ThroughputConfig,
     md: &mut String,
 ) -> Result<()> {
-    let _ = writeln!(md, "{}\n", g.gpu.describe());
-    let setup = setup(g, assets, cfg)?;
+    let setup = described_setup(g, assets, cfg, md)?;
     let scene = setup.dragon_scene(shutter_render::default_build_params())?;
     let box_scene = setup.box_scene()?;
     setup.lookup(md, &box_scene, &scene)
@@ -540,8 +550,7 @@ pub fn breakdowns(
     cfg: &ThroughputConfig,
     md: &mut String,
 ) -> Result<()> {
-    let _ = writeln!(md, "{}\n", g.gpu.describe());
-    let setup = setup(g, assets, cfg)?;
+    let setup = described_setup(g, assets, cfg, md)?;
     let box_scene = setup.box_scene()?;
     setup.breakdowns(assets, md, &box_scene)
 }
