@@ -2,9 +2,11 @@
 //
 // Host mirrors: crates/render/src/layout.rs (same field names, `_pad` fields, and a
 // size assertion each). The host concatenates common.wgsl, sampling.wgsl, camera.wgsl,
-// traverse.wgsl and shade.wgsl, in that order, into one module.
+// traverse.wgsl, instances.wgsl, shade.wgsl and counters_off.wgsl, in that order, into
+// one module (pipelines.rs SHADER_SOURCE); the benchmark's counting module takes
+// counters.wgsl for the last.
 
-// Workgroup size of the pixel kernel, set by the host (crates/render/src/gpu.rs).
+// Workgroup size of the pixel kernel, set by the host (crates/render/src/gpu/pipelines.rs).
 override WORKGROUP_X: u32 = 8u;
 override WORKGROUP_Y: u32 = 8u;
 // Workgroup size of the ray-list kernel.
@@ -37,6 +39,12 @@ override PROFILE: u32 = 0u;
 override PRIVATE_STACK: u32 = 0u;
 const PROFILE_NO_SHADOW_TRACE: u32 = 1u;
 const PROFILE_NO_TRACE: u32 = 2u;
+// The divergence counters (counters.wgsl; the counting module only): the kernel writes
+// the pixel's traversal steps, triangle tests or traversals instead of its radiance.
+const PROFILE_COUNT_STEPS: u32 = 4u;
+const PROFILE_COUNT_TESTS: u32 = 8u;
+const PROFILE_COUNT_TRAVERSALS: u32 = 16u;
+const PROFILE_COUNTS: u32 = 28u;
 
 // 1 when the scene's triangles span more than one binding (TRIANGLE_CHUNK): the kernel
 // then picks the chunk per triangle; 0 folds triangle_at to the first binding.
@@ -58,7 +66,7 @@ const SINGLE_SIDED_BIT: u32 = 0x80000000u;
 const MATERIAL_INDEX_MASK: u32 = 0x7fffffffu;
 // Depth of the traversal stack; obvhs's CwBvh::validate asserts the tree is shallower.
 const STACK_SIZE: u32 = 32u;
-// Most invocations in a workgroup (host: MAX_WORKGROUP_INVOCATIONS in gpu.rs).
+// Most invocations in a workgroup (host: MAX_WORKGROUP_INVOCATIONS in layout.rs).
 const MAX_WORKGROUP_INVOCATIONS: u32 = 64u;
 const WORKGROUP_STACK_ENTRIES: u32 = MAX_WORKGROUP_INVOCATIONS * STACK_SIZE;
 // obvhs's node test clamps the entry distance to this (cwbvh/node.rs EPSILON).

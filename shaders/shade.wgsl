@@ -191,6 +191,14 @@ fn render(
             sum = vec4<f32>(sum.xyz + r.rgb, sum.w);
         }
     }
+    if (PROFILE & PROFILE_COUNTS) != 0u {
+        // The divergence counters instead of the radiance, summed over the passes.
+        var before = vec3<f32>(0.0);
+        if first != 0u {
+            before = accum[local].xyz;
+        }
+        sum = vec4<f32>(before + counted(), sum.w);
+    }
     accum[local] = sum;
 }
 

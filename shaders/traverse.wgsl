@@ -174,14 +174,17 @@ var<private> lane: u32;
 fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, triangle_base: u32) -> Hit {
     // An empty scene is one all-zero node: no child is ever hit.
     var hit = Hit(tmax_in, MISS);
+    count_traversal(any_hit);
     let stack_base = lane * STACK_SIZE;
     var private_stack: array<vec2<u32>, STACK_SIZE>;
     var stack_len = 0u;
     var current_group = vec2<u32>(0u, 0x80000000u);
     var primitive_group = vec2<u32>(0u, 0u);
     loop {
+        count_step(any_hit);
         // While the primitive group is not empty
         while primitive_group.y != 0u {
+            count_test(any_hit);
             let local = firstLeadingBit(primitive_group.y);
             primitive_group.y &= ~(1u << local);
             let id = primitive_group.x + local;

@@ -7,8 +7,11 @@ use glam::{DMat4, DVec3};
 use gpu_common::*;
 use shutter_core::scene::TableSize;
 use shutter_core::{Lookup, Scheme};
-use shutter_render::layout::{TraceRay, MISS};
-use shutter_render::{FrameCamera, GpuRenderer, Image, KernelOptions, Lighting, Material, Scene};
+use shutter_render::layout::{TraceRay, LIGHT_HIT_BIT, MISS};
+use shutter_render::{
+    FrameCamera, GpuRenderer, Image, ImageSettings, KernelOptions, Lighting, Material, Profile,
+    Scene,
+};
 
 /// GPU and CPU agree on the primitive of ≥ 99.9% of primary rays, and per pixel
 /// (|Δ| ≤ 2e-3 + 1% for all but 0.5% of the pixels, set on lavapipe: the rest are
@@ -628,4 +631,119 @@ fn no_adapter_is_a_clear_error() {
         m.contains("mesa-vulkan-drivers") && m.contains("no GPU adapter"),
         "{m}"
     );
+}
+
+/// The benchmark's divergence counters (`shaders/counters.wgsl`, `Profile::Count*`)
+/// against closed forms. An empty scene: every camera ray is one traversal of one step
+/// (the all-zero root) and no triangle test, and every subgroup runs with all its lanes
+/// (the image is whole workgroups). The lit teapot: every camera ray is one traversal of
+/// at least one step; a pixel whose sample 0 hit a triangle tested one at least; a
+/// pixel traces at most two shadow rays a sample (the sun and one area light); the
+/// subgroups' runs lie between the lanes' work over the width and the lanes' work.
+#[test]
+fn divergence_counters_count() {
+    let (g, _) = gpu();
+    assert!(
+        g.device.features().contains(wgpu::Features::SUBGROUP),
+        "the adapter (lavapipe) has subgroup operations"
+    );
+    let lanes = g.adapter_info.subgroup_min_size;
+    assert_eq!(
+        lanes, g.adapter_info.subgroup_max_size,
+        "one subgroup width"
+    );
+    let mut renderer = GpuRenderer::new(&g.device).unwrap();
+    let mut counts = |scene: &Scene, camera: &FrameCamera, s: &ImageSettings, profile| {
+        renderer.set_options(KernelOptions {
+            profile,
+            ..KernelOptions::default()
+        });
+        let img = renderer
+            .render(&g.device, &g.queue, &job(scene, camera, s), &mut |_, _| {})
+            .unwrap();
+        // The mean of each pixel's samples, back to the integer sums.
+        img.rgb
+            .iter()
+            .map(|p| p.map(|c| (c * s.spp as f32).round() as u64))
+            .collect::<Vec<[u64; 3]>>()
+    };
+    let total = |v: &[[u64; 3]], c: usize| v.iter().map(|p| p[c]).sum::<u64>();
+
+    let desc = camera_desc(
+        Scheme::LookAtLerp,
+        shift_keys(),
+        Lookup::Linear,
+        TableSize::Fixed(8),
+    );
+    let (w, h, spp) = (32, 16, 3);
+    let camera = FrameCamera::new(&desc, w, h).unwrap();
+    let empty =
+        Scene::from_triangles(&[], &[], &white(), &Lighting::default(), camera.origin()).unwrap();
+    let s = settings(w, h, spp);
+    let rays = u64::from(w * h * spp);
+    for profile in [Profile::CountTraversals, Profile::CountSteps] {
+        let c = counts(&empty, &camera, &s, profile);
+        assert!(
+            c.iter().all(|p| p[0] == u64::from(spp) && p[1] == 0),
+            "{profile:?}: {spp} each"
+        );
+        assert_eq!(
+            total(&c, 2),
+            rays / u64::from(lanes),
+            "{profile:?}: full subgroups"
+        );
+    }
+    let c = counts(&empty, &camera, &s, Profile::CountTests);
+    assert!(c.iter().all(|p| *p == [0, 0, 0]), "no triangle, no test");
+
+    let teapot = load_mesh("teapot.obj", DMat4::from_scale(DVec3::splat(0.12)));
+    let desc = camera_desc(
+        Scheme::TrsSlerp,
+        shift_keys(),
+        Lookup::Linear,
+        TableSize::Fixed(8),
+    );
+    let (w, h, spp) = (48, 32, 2);
+    let camera = FrameCamera::new(&desc, w, h).unwrap();
+    let scene = lit_scene(&teapot, camera.origin());
+    let s = settings(w, h, spp);
+    let image = render_gpu(&scene, &camera, &s);
+    let traversals = counts(&scene, &camera, &s, Profile::CountTraversals);
+    let steps = counts(&scene, &camera, &s, Profile::CountSteps);
+    let tests = counts(&scene, &camera, &s, Profile::CountTests);
+    let spp = u64::from(spp);
+    for (i, p) in image.primitive.iter().enumerate() {
+        assert_eq!(
+            traversals[i][0], spp,
+            "pixel {i}: one traversal a camera ray"
+        );
+        assert!(
+            traversals[i][1] <= 2 * spp,
+            "pixel {i}: at most two shadow rays a sample"
+        );
+        assert!(steps[i][0] >= spp, "pixel {i}: a step at least a traversal");
+        assert!(steps[i][1] >= traversals[i][1], "pixel {i}: shadow steps");
+        if p & LIGHT_HIT_BIT == 0 {
+            assert!(
+                tests[i][0] >= 1,
+                "pixel {i} hit triangle {p} without a test"
+            );
+        }
+    }
+    assert!(
+        total(&traversals, 1) > 0,
+        "the lit scene traces shadow rays"
+    );
+    for (name, c) in [
+        ("traversals", &traversals),
+        ("steps", &steps),
+        ("tests", &tests),
+    ] {
+        let work = total(c, 0) + total(c, 1);
+        let runs = total(c, 2);
+        assert!(
+            runs * u64::from(lanes) >= work && work >= runs && runs > 0,
+            "{name}: {runs} subgroup runs for {work} lanes' work"
+        );
+    }
 }

@@ -230,5 +230,5 @@ pub(crate) fn write(
     for (name, t) in parts {
         let _ = writeln!(md, "| {name} | {t:+.3} | {:+.0}% |", 100.0 * t / whole);
     }
-    Ok(())
+    crate::divergence::write(g, md, scene, camera, settings)
 }

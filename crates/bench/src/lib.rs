@@ -29,6 +29,7 @@ mod analysis;
 mod breakdown;
 mod config;
 mod cpu_time;
+mod divergence;
 mod fit;
 mod gpu;
 mod lookup_rounds;

@@ -54,12 +54,21 @@ fn override_default(m: &Module, name: &str) -> Literal {
 #[test]
 fn shared_constants_have_one_value() {
     let m = module();
-    let u32s: [(&str, u32); 32] = [
+    let u32s: [(&str, u32); 36] = [
         ("NODE_ROW_BITS", NODE_ROW_BITS),
         ("TRIANGLE_CHUNK_BITS", TRIANGLE_CHUNK_BITS),
         ("TRIANGLE_CHUNK", TRIANGLE_CHUNK),
         ("PROFILE_NO_SHADOW_TRACE", Profile::NoShadowTrace as u32),
         ("PROFILE_NO_TRACE", Profile::NoTrace as u32),
+        ("PROFILE_COUNT_STEPS", Profile::CountSteps as u32),
+        ("PROFILE_COUNT_TESTS", Profile::CountTests as u32),
+        ("PROFILE_COUNT_TRAVERSALS", Profile::CountTraversals as u32),
+        (
+            "PROFILE_COUNTS",
+            Profile::CountSteps as u32
+                | Profile::CountTests as u32
+                | Profile::CountTraversals as u32,
+        ),
         ("MISS", MISS),
         ("TLAS_INNER", TLAS_INNER),
         ("TLAS_STATIC", TLAS_STATIC),

@@ -42,7 +42,9 @@ impl Gpu {
         let adapter_info = adapter.get_info();
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("shutter"),
-            required_features: wgpu::Features::empty(),
+            // Subgroup operations where the adapter has them: only the benchmark's
+            // divergence counters use them (pipelines.rs COUNTERS_SOURCE).
+            required_features: adapter.features() & wgpu::Features::SUBGROUP,
             required_limits: adapter.limits(),
             memory_hints: wgpu::MemoryHints::Performance,
             ..Default::default()

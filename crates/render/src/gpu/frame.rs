@@ -111,6 +111,12 @@ impl GpuRenderer {
         progress: &mut dyn FnMut(u64, u64),
     ) -> Result<Image, RenderError> {
         let options = self.options;
+        if options.profile.counts() && !device.features().contains(wgpu::Features::SUBGROUP) {
+            return Err(RenderError::Gpu(format!(
+                "the divergence counters ({:?}) need subgroup operations, which this device lacks",
+                options.profile
+            )));
+        }
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let (scene, settings) = (job.scene(), *job.settings());
         let camera = CameraTwin::new(job.camera(), scene.origin());

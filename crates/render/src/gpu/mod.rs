@@ -180,6 +180,30 @@ mod tests {
         .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&source)));
     }
 
+    /// The counting module (the benchmark's divergence counters) validates with the
+    /// subgroup capability, and not without it: the render module never needs it.
+    #[test]
+    fn counting_module_validates_with_subgroups_only() {
+        let source = pipelines::counting_source();
+        let module = naga::front::wgsl::parse_str(&source)
+            .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&source)));
+        let caps = naga::valid::Capabilities::SUBGROUP;
+        let mut v = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps);
+        v.subgroup_stages(naga::valid::ShaderStages::COMPUTE)
+            .subgroup_operations(naga::valid::SubgroupOperationSet::all());
+        v.validate(&module)
+            .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&source)));
+        assert!(
+            naga::valid::Validator::new(
+                naga::valid::ValidationFlags::all(),
+                naga::valid::Capabilities::empty()
+            )
+            .validate(&module)
+            .is_err(),
+            "the counting module validated without subgroups"
+        );
+    }
+
     #[test]
     fn no_adapter_names_the_driver_package() {
         let e = no_adapter_error("no suitable adapter");

@@ -1,7 +1,7 @@
 //! The shader module and its pipelines: the WGSL source, the workgroup sizes, and the
 //! render pipelines specialised by override constants, compiled on first use.
 
-use std::sync::Mutex;
+use std::sync::{Mutex, OnceLock};
 
 use crate::error::RenderError;
 use crate::layout::{CameraLookup, LightSet, RenderMode, MAX_WORKGROUP_INVOCATIONS};
@@ -16,14 +16,28 @@ const _: () = assert!(WORKGROUP_X * WORKGROUP_Y <= MAX_WORKGROUP_INVOCATIONS);
 const _: () = assert!(TRACE_WORKGROUP <= MAX_WORKGROUP_INVOCATIONS);
 
 /// The WGSL source: the files of `shaders/`, concatenated in this order.
-pub const SHADER_SOURCE: [&str; 6] = [
+pub const SHADER_SOURCE: [&str; 7] = [
     include_str!("../../../../shaders/common.wgsl"),
     include_str!("../../../../shaders/sampling.wgsl"),
     include_str!("../../../../shaders/camera.wgsl"),
     include_str!("../../../../shaders/traverse.wgsl"),
     include_str!("../../../../shaders/instances.wgsl"),
     include_str!("../../../../shaders/shade.wgsl"),
+    include_str!("../../../../shaders/counters_off.wgsl"),
 ];
+
+/// `shaders/counters.wgsl`: the divergence counters, in place of [`SHADER_SOURCE`]'s last
+/// file (`counters_off.wgsl`) in the counting module of the `PROFILE_COUNT_*` profiles.
+/// It uses subgroup operations, so that module needs `wgpu::Features::SUBGROUP`.
+pub const COUNTERS_SOURCE: &str = include_str!("../../../../shaders/counters.wgsl");
+
+/// The counting module's source: [`SHADER_SOURCE`] with [`COUNTERS_SOURCE`] last.
+pub fn counting_source() -> String {
+    let n = SHADER_SOURCE.len();
+    let mut s: String = SHADER_SOURCE[..n - 1].concat();
+    s.push_str(COUNTERS_SOURCE);
+    s
+}
 
 /// A render pipeline's override constants: they let the compiler drop the other modes',
 /// lookups' and lights' code (llvmpipe compiles every branch otherwise).
@@ -66,6 +80,24 @@ pub enum Profile {
     NoShadowTrace = 1,
     /// Nothing is traced: sampling, the camera and accumulation only.
     NoTrace = 2,
+    /// The whole kernel, counting: each pixel holds its traversal loop's steps
+    /// (`shaders/counters.wgsl`: camera rays, shadow rays, subgroup) instead of its
+    /// radiance. Needs `wgpu::Features::SUBGROUP`.
+    CountSteps = 4,
+    /// The whole kernel, counting triangle tests (as [`Profile::CountSteps`]).
+    CountTests = 8,
+    /// The whole kernel, counting traversals (as [`Profile::CountSteps`]).
+    CountTraversals = 16,
+}
+
+impl Profile {
+    /// The profile writes counters instead of the image (the counting module's).
+    pub fn counts(self) -> bool {
+        matches!(
+            self,
+            Profile::CountSteps | Profile::CountTests | Profile::CountTraversals
+        )
+    }
 }
 
 impl PipelineKey {
@@ -88,9 +120,28 @@ impl PipelineKey {
 /// The module, the render pipelines by key, and the ray-list pipeline.
 pub(crate) struct Pipelines {
     module: wgpu::ShaderModule,
+    /// The counting module ([`counting_source`]), compiled on first use.
+    counting: OnceLock<wgpu::ShaderModule>,
     render_layout: wgpu::PipelineLayout,
     render: Mutex<Vec<(PipelineKey, wgpu::ComputePipeline)>>,
     pub trace: wgpu::ComputePipeline,
+}
+
+/// The shader module of `source`.
+fn create_module(device: &wgpu::Device, label: &str, source: String) -> wgpu::ShaderModule {
+    let desc = wgpu::ShaderModuleDescriptor {
+        label: Some(label),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    };
+    let mut checks = wgpu::ShaderRuntimeChecks::checked();
+    // Naga's loop bounding adds a 64-bit counter to every loop iteration: measurable in
+    // the traversal loop on llvmpipe. Bounds checks stay on.
+    checks.force_loop_bounding = false;
+    // SAFETY: every loop in shaders/ terminates: the traversal loop clears one bit of a
+    // finite mask per iteration and pops a finite stack (the host refuses a BVH deeper
+    // than STACK_SIZE, see Scene::from_triangles); the others run to constants or to
+    // counts from the host (keys, lights).
+    unsafe { device.create_shader_module_trusted(desc, checks) }
 }
 
 /// A kernel's pipeline, with the workgroup sizes and `key` as pipeline constants.
@@ -139,20 +190,7 @@ impl Pipelines {
         groups: [&wgpu::BindGroupLayout; 4],
     ) -> Result<Pipelines, RenderError> {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let source: String = SHADER_SOURCE.concat();
-        let desc = wgpu::ShaderModuleDescriptor {
-            label: Some("shutter kernels"),
-            source: wgpu::ShaderSource::Wgsl(source.into()),
-        };
-        let mut checks = wgpu::ShaderRuntimeChecks::checked();
-        // Naga's loop bounding adds a 64-bit counter to every loop iteration: measurable in
-        // the traversal loop on llvmpipe. Bounds checks stay on.
-        checks.force_loop_bounding = false;
-        // SAFETY: every loop in shaders/ terminates: the traversal loop clears one bit of a
-        // finite mask per iteration and pops a finite stack (the host refuses a BVH deeper
-        // than STACK_SIZE, see Scene::from_triangles); the others run to constants or to
-        // counts from the host (keys, lights).
-        let module = unsafe { device.create_shader_module_trusted(desc, checks) };
+        let module = create_module(device, "shutter kernels", SHADER_SOURCE.concat());
         let [scene, frame, pass, rays] = groups;
         let render_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("render"),
@@ -176,6 +214,7 @@ impl Pipelines {
         }
         Ok(Pipelines {
             module,
+            counting: OnceLock::new(),
             render_layout,
             render: Mutex::new(Vec::new()),
             trace,
@@ -188,7 +227,14 @@ impl Pipelines {
         if let Some((_, p)) = cache.iter().find(|(k, _)| *k == key) {
             return p.clone();
         }
-        let p = create_pipeline(device, &self.module, &self.render_layout, "render", key);
+        let module = if key.profile.counts() {
+            self.counting.get_or_init(|| {
+                create_module(device, "shutter counting kernels", counting_source())
+            })
+        } else {
+            &self.module
+        };
+        let p = create_pipeline(device, module, &self.render_layout, "render", key);
         cache.push((key, p.clone()));
         p
     }
