@@ -267,7 +267,7 @@ pub fn run(args: Options) -> Result<()> {
     if args.throughput_only {
         let (md, failure) =
             throughput_section(device.as_ref(), &args.assets, &config, &mut sections);
-        throughput::write(&out, &command_line(), &started, &md)?;
+        throughput::write(&out, &command_line(), false, &started, &md)?;
         eprintln!("bench: wrote {}", out.join("throughput.md").display());
         if let Some(f) = failure {
             anyhow::bail!("{f} (see throughput.md)");
@@ -324,7 +324,13 @@ pub fn run(args: Options) -> Result<()> {
         command: command_line(),
     };
     let written = report::write(&results, &out)?;
-    throughput::write(&out, &results.command, &results.started, &throughput_md)?;
+    throughput::write(
+        &out,
+        &results.command,
+        true,
+        &results.started,
+        &throughput_md,
+    )?;
     let mut failures = written.failures;
     failures.extend(throughput_failure);
     // The front on stdout: the part of the report a reader wants first.

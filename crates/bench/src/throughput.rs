@@ -604,14 +604,14 @@ fn peer_breakdown(
 }
 
 /// Write `throughput.md` into `dir`: the title, the command and start time, then the
-/// measured tables, or why they were not measured.
+/// measured tables, or why they were not measured. `whole`: the command ran the whole
+/// benchmark, of which this is the last section (else it ran this section alone).
 ///
 /// # Errors
 /// When the file cannot be written.
-pub fn write(dir: &Path, command: &str, started: &str, body: &str) -> Result<()> {
-    let text = format!(
-        "# Renderer throughput\n\nCommand: `{command}` (its last section), {started}.\n\n{body}"
-    );
+pub fn write(dir: &Path, command: &str, whole: bool, started: &str, body: &str) -> Result<()> {
+    let part = if whole { " (its last section)" } else { "" };
+    let text = format!("# Renderer throughput\n\nCommand: `{command}`{part}, {started}.\n\n{body}");
     let path = dir.join("throughput.md");
     std::fs::write(&path, text).with_context(|| format!("writing {}", path.display()))
 }
