@@ -178,6 +178,12 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, tria
     let stack_base = lane * STACK_SIZE;
     var private_stack: array<vec2<u32>, STACK_SIZE>;
     var stack_len = 0u;
+    // The stack's top entry, kept in a register above the stack in memory (a one-entry
+    // short stack in the manner of Horn et al. 2007, "Interactive k-D tree GPU
+    // raytracing"): a pop that follows a push takes the entry from the register, and
+    // memory sees only the pushes made while the register is full.
+    var top = vec2<u32>(0u, 0u);
+    var has_top = false;
     var current_group = vec2<u32>(0u, 0x80000000u);
     var primitive_group = vec2<u32>(0u, 0u);
     loop {
@@ -208,12 +214,17 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, tria
             // (obvhs trees are shallower than STACK_SIZE; the guard keeps a malformed one
             // from writing into the next invocation's stack.)
             if (current_group.y & 0xff000000u) != 0u && stack_len < STACK_SIZE {
-                if PRIVATE_STACK != 0u {
-                    private_stack[stack_len] = current_group;
-                } else {
-                    wg_stack[stack_base + stack_len] = current_group;
+                // The top entry stays in a register; the one below it goes to memory.
+                if has_top {
+                    if PRIVATE_STACK != 0u {
+                        private_stack[stack_len] = top;
+                    } else {
+                        wg_stack[stack_base + stack_len] = top;
+                    }
+                    stack_len += 1u;
                 }
-                stack_len += 1u;
+                top = current_group;
+                has_top = true;
             }
             let slot_index = (child_index_offset - 24u) ^ (ray.oct_inv4 & 0xffu);
             let relative_index = countOneBits(hits_imask & ~(0xffffffffu << slot_index));
@@ -227,14 +238,19 @@ fn traverse(ray: TraversalRay, tmax_in: f32, any_hit: bool, node_base: u32, tria
 
         // Nothing left in the current group: pop; an empty stack ends traversal.
         if primitive_group.y == 0u && (current_group.y & 0xff000000u) == 0u {
-            if stack_len == 0u {
-                break;
-            }
-            stack_len -= 1u;
-            if PRIVATE_STACK != 0u {
-                current_group = private_stack[stack_len];
+            if has_top {
+                current_group = top;
+                has_top = false;
             } else {
-                current_group = wg_stack[stack_base + stack_len];
+                if stack_len == 0u {
+                    break;
+                }
+                stack_len -= 1u;
+                if PRIVATE_STACK != 0u {
+                    current_group = private_stack[stack_len];
+                } else {
+                    current_group = wg_stack[stack_base + stack_len];
+                }
             }
         }
     }
