@@ -668,15 +668,13 @@ fn divergence_counters_count() {
             .collect::<Vec<[u64; 3]>>()
     };
     let total = |v: &[[u64; 3]], c: usize| v.iter().map(|p| p[c]).sum::<u64>();
+    let shifting = |scheme, w, h| {
+        let desc = camera_desc(scheme, shift_keys(), Lookup::Linear, TableSize::Fixed(8));
+        FrameCamera::new(&desc, w, h).unwrap()
+    };
 
-    let desc = camera_desc(
-        Scheme::LookAtLerp,
-        shift_keys(),
-        Lookup::Linear,
-        TableSize::Fixed(8),
-    );
     let (w, h, spp) = (32, 16, 3);
-    let camera = FrameCamera::new(&desc, w, h).unwrap();
+    let camera = shifting(Scheme::LookAtLerp, w, h);
     let empty =
         Scene::from_triangles(&[], &[], &white(), &Lighting::default(), camera.origin()).unwrap();
     let s = settings(w, h, spp);
@@ -697,14 +695,8 @@ fn divergence_counters_count() {
     assert!(c.iter().all(|p| *p == [0, 0, 0]), "no triangle, no test");
 
     let teapot = load_mesh("teapot.obj", DMat4::from_scale(DVec3::splat(0.12)));
-    let desc = camera_desc(
-        Scheme::TrsSlerp,
-        shift_keys(),
-        Lookup::Linear,
-        TableSize::Fixed(8),
-    );
     let (w, h, spp) = (48, 32, 2);
-    let camera = FrameCamera::new(&desc, w, h).unwrap();
+    let camera = shifting(Scheme::TrsSlerp, w, h);
     let scene = lit_scene(&teapot, camera.origin());
     let s = settings(w, h, spp);
     let image = render_gpu(&scene, &camera, &s);
