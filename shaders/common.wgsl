@@ -254,7 +254,7 @@ const TLAS_STATIC: u32 = 0xfffffffeu;
 // The BVH nodes (CWBVH, 80 bytes = 5 texels each) in an Rgba32Uint texture of rows of
 // 2^NODE_ROW_BITS texels: texel k at (k mod 2^bits, k >> bits) (traverse.wgsl node_texel).
 // A texture rather than a storage buffer: on llvmpipe its texel fetch is cheaper than a
-// storage read (8–11% less CPU time on primary rays, docs/bench/lit-kernel.md), on GPUs
+// storage read (0–11% less CPU time on primary rays by run, docs/bench/lit-kernel.md), on GPUs
 // it is the classic path for BVH nodes (Aila and Laine 2009), and its size is bounded by
 // the texture's rows rather than by the storage binding (128 MiB on lavapipe).
 @group(0) @binding(0) var nodes: texture_2d<u32>;

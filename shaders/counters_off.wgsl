@@ -1,5 +1,5 @@
 // The divergence counters of every render: none. The benchmark's counting module
-// replaces this file with counters.wgsl (pipelines.rs COUNTING_SOURCE); these empty
+// replaces this file with counters.wgsl (pipelines.rs counting_source); these empty
 // functions inline to nothing.
 
 fn count_traversal(any_hit: bool) {}
